@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(floquet VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOQUET_BUILD_TESTS "Build the test suite" ON)
+option(FLOQUET_BUILD_BENCHMARKS "Build the benchmarks under tools/bench" ON)
+option(FLOQUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLOQUET_WERROR "Treat warnings as errors" OFF)
+
+# All executables in one place so the README commands and tests can name them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_library(floquet_warnings INTERFACE)
+target_compile_options(floquet_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(FLOQUET_WERROR)
+  target_compile_options(floquet_warnings INTERFACE -Werror)
+endif()
+if(FLOQUET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+set(BLA_VENDOR OpenBLAS)
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+find_package(LAPACKE REQUIRED)
+find_package(SLICOT REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(periodic)
+add_subdirectory(vehicle)
+add_subdirectory(tools)
+add_subdirectory(examples/programs)
+
+if(FLOQUET_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

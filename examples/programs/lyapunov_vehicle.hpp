@@ -1,0 +1,90 @@
+// A 12-state linear time-periodic model shaped like a vehicle linearization, built so that its
+// Poincaré exponents are known exactly: an LTI system z' = A_lti z (velocities u, v, w, p, q, r
+// and positions X, Y, Z, φ, θ, ψ) seen through the periodic Lyapunov transformation
+// x = Q(t) z, Q(t) = exp(Ω G t), with G = R · blockdiag(J, J, J, 0) · Rᵀ, J = [[0, 1], [−1, 0]]
+// and R a fixed orthogonal matrix. Q is P-periodic and Q(0) = I, so
+//   A(t) = Ω G + Q(t) A_lti Q(t)ᵀ
+// has the exponents eig(A_lti) and the monodromy exp(A_lti P). Since G³ = −G,
+// Q(t) = I + sin(Ωt) G + (1 − cos(Ωt)) G², so A(t) is a harmonic series of orders 1 and 2.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+#include "floquet/periodic_matrix.hpp"
+
+namespace floquet::examples {
+
+inline constexpr double vehicle_period = 0.5;  // s (one paddle period)
+
+// The LTI system: damped, coupled body velocities; roll and pitch restoring; positions integrate
+// the velocities (small-angle kinematics).
+inline Eigen::MatrixXd vehicle_lti_matrix() {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12);
+  const double damping[6] = {-0.8, -1.2, -1.5, -3.0, -2.5, -1.8};
+  for (int i = 0; i < 6; ++i)
+    A(i, i) = damping[i];
+  A(0, 2) = 0.15, A(2, 0) = -0.1;  // surge–heave coupling
+  A(1, 5) = 0.3, A(5, 1) = -0.2;   // sway–yaw coupling
+  A(3, 9) = -6.0;                  // roll restoring (p' ∝ −φ)
+  A(4, 10) = -4.0;                 // pitch restoring (q' ∝ −θ)
+  A(2, 4) = 0.25;                  // heave driven by pitch rate
+  for (int i = 0; i < 6; ++i)
+    A(6 + i, i) = 1.0;  // X' = u, …, ψ' = r
+  return A;
+}
+
+// A deterministic orthogonal R (QR of a fixed, well-mixed matrix).
+inline Eigen::MatrixXd vehicle_mixing_rotation() {
+  Eigen::MatrixXd M(12, 12);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      M(i, j) = std::sin(1.0 + 3.0 * i + 7.0 * j * j) + (i == j ? 2.0 : 0.0);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(M);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(12, 12);
+}
+
+inline Eigen::MatrixXd vehicle_generator() {
+  Eigen::MatrixXd block = Eigen::MatrixXd::Zero(12, 12);
+  for (int k = 0; k < 3; ++k) {
+    block(2 * k, 2 * k + 1) = 1.0;
+    block(2 * k + 1, 2 * k) = -1.0;
+  }
+  const Eigen::MatrixXd R = vehicle_mixing_rotation();
+  return R * block * R.transpose();
+}
+
+// Q(t) = exp(Ω G t) in closed form.
+inline Eigen::MatrixXd vehicle_transformation(double t) {
+  const double omega = 2.0 * std::numbers::pi / vehicle_period;
+  const Eigen::MatrixXd G = vehicle_generator();
+  return Eigen::MatrixXd::Identity(12, 12) + std::sin(omega * t) * G +
+         (1.0 - std::cos(omega * t)) * (G * G);
+}
+
+// A(t) = Ω G + Q A_lti Qᵀ as an exact harmonic series (orders 1 and 2), obtained from 8 samples
+// of the band-limited function (exact up to rounding).
+inline PeriodicMatrix vehicle_periodic_matrix() {
+  const double omega = 2.0 * std::numbers::pi / vehicle_period;
+  const Eigen::MatrixXd G = vehicle_generator();
+  const Eigen::MatrixXd A_lti = vehicle_lti_matrix();
+  std::vector<Eigen::MatrixXd> samples;
+  for (int j = 0; j < 8; ++j) {
+    const Eigen::MatrixXd Q = vehicle_transformation(vehicle_period * j / 8.0);
+    samples.push_back(omega * G + Q * A_lti * Q.transpose());
+  }
+  const PeriodicMatrix fit = PeriodicMatrix::sampled(vehicle_period, samples);
+  auto clean = [](Eigen::MatrixXd M) {
+    for (Eigen::Index k = 0; k < M.size(); ++k)
+      if (std::abs(M.data()[k]) < 1e-13) M.data()[k] = 0.0;
+    return M;
+  };
+  std::vector<Harmonic> terms;
+  for (const Harmonic& h : fit.harmonics())
+    if (h.order <= 2) terms.push_back({h.order, clean(h.cos), clean(h.sin)});
+  return PeriodicMatrix::harmonic(vehicle_period, clean(fit.constant_term()), terms);
+}
+
+}  // namespace floquet::examples

@@ -1,0 +1,22 @@
+// Exceptions raised by the numerical kernels.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace floquet::linalg {
+
+// A kernel could not produce its result (a LAPACK/SLICOT routine failed to converge, the input has
+// a property the method cannot handle). The message names the routine and the reason.
+class LinalgError : public std::runtime_error {
+ public:
+  explicit LinalgError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// The matrix has no real principal logarithm (an eigenvalue on the closed negative real axis).
+class NoRealLogarithm : public LinalgError {
+ public:
+  explicit NoRealLogarithm(const std::string& what) : LinalgError(what) {}
+};
+
+}  // namespace floquet::linalg

@@ -1,0 +1,32 @@
+// Matrix exponential: Padé scaling-and-squaring (the default) and Zhong's precise-integration
+// 2^N algorithm with increment storage (for fidelity to the Cai–Gu–Zhong single-pass method and as
+// an independent cross-check).
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace floquet::linalg {
+
+// exp(A) by scaling and squaring with a Padé approximant of degree chosen from ‖A‖₁ (Higham 2005,
+// as implemented by Eigen). Accurate to a few ulps of ‖exp(A)‖ for well-behaved A.
+Eigen::MatrixXd expm(const Eigen::MatrixXd& A);
+
+struct PrecisionExpOptions {
+  // Number of halvings N (τ is split into 2^N sub-steps). 0 chooses N from ‖Aτ‖₁ so that the
+  // sub-step norm is below 2^-20 (Zhong's N = 20 for ‖Aτ‖ ≤ 1, more for larger norms).
+  int halvings = 0;
+};
+
+struct PrecisionExpResult {
+  Eigen::MatrixXd increment;  // T − I, kept separately: it carries the digits that I + T_a loses
+  int halvings = 0;           // the N actually used
+  Eigen::MatrixXd value() const;  // T = I + increment
+};
+
+// exp(A τ) by Zhong's 2^N precise-integration algorithm: 4th-order Taylor start on A τ / 2^N for
+// the increment T_a = e^X − I, then N times T_a ← 2 T_a + T_a², adding I only at the end.
+// τ is a duration (s) when A is in 1/s.
+PrecisionExpResult precise_expm(const Eigen::MatrixXd& A, double tau,
+                                const PrecisionExpOptions& options = {});
+
+}  // namespace floquet::linalg

@@ -1,0 +1,15 @@
+add_library(floquet_periodic
+  src/errors.cpp
+  src/periodic_matrix.cpp
+  src/model_file.cpp
+  src/matrix_market.cpp
+  src/atomic_file.cpp
+  src/step_rules.cpp
+  src/monodromy.cpp
+  src/exponents.cpp
+)
+add_library(floquet::periodic ALIAS floquet_periodic)
+target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(floquet_periodic
+  PUBLIC floquet::linalg Eigen3::Eigen
+  PRIVATE floquet_warnings yaml-cpp Threads::Threads)

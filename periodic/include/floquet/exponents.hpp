@@ -1,0 +1,70 @@
+// Floquet multipliers and Poincaré (characteristic) exponents of x' = A(t) x, computed from the
+// step factors through the periodic Schur form, so that multipliers spanning many orders of
+// magnitude (stiff systems) are each resolved to high relative accuracy.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "floquet/periodic_matrix.hpp"
+#include "floquet/step_rules.hpp"
+
+namespace floquet {
+
+enum class Stability { stable, marginal, unstable };
+std::string to_string(Stability stability);
+
+struct ExponentOptions {
+  StepRule rule = StepRule::magnus4;
+  // Steps over one period. 0: automatic — start from a count estimated from ‖A‖ and the highest
+  // harmonic and double until error_estimate ≤ tolerance (or max_steps is reached: then a warning
+  // and converged = false).
+  int steps = 0;
+  double tolerance = 1e-10;  // relative, see ExponentResult::error_estimate
+  int max_steps = 1 << 16;
+  // Consecutive step factors are multiplied together while the condition number of the group is
+  // provably below this; 1 keeps every factor separate.
+  double group_condition_limit = 1e3;
+  // An exponent whose real part is within max(marginal_tolerance·scale, 10·absolute error
+  // estimate) of zero is "marginal" (scale as in error_estimate).
+  double marginal_tolerance = 1e-9;
+  int threads = 0;  // as SteppingOptions::threads
+};
+
+struct ExponentResult {
+  double period = 0.0;  // P (s)
+  Eigen::Index dimension = 0;
+  StepRule rule = StepRule::magnus4;
+  // Sorted by decreasing real part of the exponent (complex pairs: positive imaginary part first).
+  Eigen::VectorXcd multipliers;      // Θ_i; may underflow to 0 for extremely fast-decaying modes
+  Eigen::VectorXcd log_multipliers;  // ln Θ_i (principal, imaginary part in (−π, π]); never
+                                     // under- or overflows
+  Eigen::VectorXcd exponents;        // ω_i = ln Θ_i / P (1/s), imaginary part in (−π/P, π/P]
+  std::vector<Stability> verdicts;   // per exponent
+  Stability stability = Stability::stable;  // unstable if any, else marginal if any, else stable
+
+  // Liouville: Σ Re ω_i must equal the mean trace of A (1/s).
+  double sum_exponents = 0.0;
+  double mean_trace = 0.0;
+
+  int steps = 0;                // steps of the returned result
+  int factors_used = 0;         // matrices handed to the periodic Schur form after grouping
+  double error_estimate = 0.0;  // max_i |ω_i(m) − ω_i(2m)| / scale, scale = max(max_i |ω_i|, 1/P)
+  double absolute_error_estimate = 0.0;  // the same without the division (1/s)
+  bool converged = true;                 // error_estimate ≤ tolerance
+  std::vector<std::string> warnings;
+};
+
+// Multipliers and exponents of A (square) with an error estimate from a second run at twice the
+// steps. With options.steps = 0 the result is that of the finer run; with options.steps = N it is
+// that of the run with N steps (the 2N run only supplies the estimate). Throws InputError for a
+// non-square A or bad options, NumericalError if the stepping or the periodic Schur form fails.
+ExponentResult poincare_exponents(const PeriodicMatrix& A, const ExponentOptions& options = {});
+
+// The log-multipliers ln Θ_i of the product factors.back() ⋯ factors.front(), by periodic Schur,
+// in the order of its Schur form.
+Eigen::VectorXcd log_multipliers(const std::vector<Eigen::MatrixXd>& factors);
+
+}  // namespace floquet

@@ -1,0 +1,48 @@
+// Single-pass stepping over one period: the step factors H_1..H_m of x_{k+1} = H_{k+1} x_k (all
+// columns of the state-transition matrix carried at once) and the monodromy matrix Φ(P, 0).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "floquet/periodic_matrix.hpp"
+#include "floquet/step_rules.hpp"
+
+namespace floquet {
+
+struct SteppingOptions {
+  StepRule rule = StepRule::magnus4;
+  int steps = 256;  // requested steps over one period (≥ 1); each segment between breakpoints
+                    // gets its share, at least one step
+  int threads = 0;  // 0: all cores for harmonic/sampled A, 1 for a callable (may not be
+                    // thread-safe). Results are bit-identical for every thread count.
+};
+
+struct StepFactors {
+  StepRule rule = StepRule::magnus4;
+  std::vector<double> grid;              // t_0 = 0 < t_1 < … < t_m = P (s)
+  std::vector<Eigen::MatrixXd> factors;  // factors[k] = H_{k+1} ≈ Φ(t_{k+1}, t_k)
+  std::vector<double> log_norms;         // ‖log H_k‖₁ per factor (see StepTransition)
+  int steps() const { return static_cast<int>(factors.size()); }
+};
+
+// The step grid: uniform within each segment between A's breakpoints, about `steps` in total.
+std::vector<double> step_grid(const PeriodicMatrix& A, int steps);
+
+// All step factors over one period. Throws InputError for a non-square A or steps < 1,
+// NumericalError if a factor is not finite.
+StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options = {});
+
+// The formed product H_m ⋯ H_1 = Φ(P, 0). Forming it rounds away multipliers below about
+// ε·‖M‖; use the factors (poincare_exponents) for the spectrum of stiff systems.
+Eigen::MatrixXd monodromy(const StepFactors& factors);
+Eigen::MatrixXd monodromy(const PeriodicMatrix& A, const SteppingOptions& options = {});
+
+// Consecutive factors multiplied into groups whose condition number is provably at most
+// `condition_limit` (from the per-step log norms), in time order. The eigenvalues of the grouped
+// product equal those of the full product; the periodic Schur form of the groups keeps the
+// accuracy of the individual factors while handling far fewer matrices.
+std::vector<Eigen::MatrixXd> grouped_factors(const StepFactors& factors, double condition_limit);
+
+}  // namespace floquet

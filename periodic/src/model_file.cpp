@@ -1,0 +1,447 @@
+#include "floquet/model_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "floquet/atomic_file.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/matrix_market.hpp"
+
+namespace floquet {
+namespace {
+
+const std::string format_tag = "floquet-model/1";
+
+// Validating reader: every failure names the file, the key path and the line.
+class Reader {
+ public:
+  Reader(std::string file, std::filesystem::path base)
+      : file_(std::move(file)), base_(std::move(base)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
+                         const std::string& why) const {
+    int line = 0;
+    if (at.IsDefined() && at.Mark().line >= 0) line = at.Mark().line + 1;
+    throw InputError(file_, field, why, line);
+  }
+
+  // Checks that `node` is a mapping whose keys are unique and all allowed.
+  void require_keys(const YAML::Node& node, const std::string& field,
+                    const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) fail(node, field, "expected a mapping, got " + kind(node));
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) fail(entry.first, field, "keys must be plain names");
+      const std::string key = entry.first.Scalar();
+      const std::string where = field.empty() ? key : field + "." + key;
+      if (!seen.insert(key).second) fail(entry.first, where, "duplicate key");
+      if (!allowed.count(key)) {
+        std::string known;
+        for (const auto& k : allowed)
+          known += (known.empty() ? "" : ", ") + k;
+        fail(entry.first, where, "unknown key (allowed here: " + known + ")");
+      }
+    }
+  }
+
+  static std::string kind(const YAML::Node& node) {
+    switch (node.Type()) {
+      case YAML::NodeType::Null:
+        return "nothing (null)";
+      case YAML::NodeType::Scalar:
+        return "the scalar '" + node.Scalar() + "'";
+      case YAML::NodeType::Sequence:
+        return "a list";
+      case YAML::NodeType::Map:
+        return "a mapping";
+      default:
+        return "an undefined value";
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number, got " + kind(node));
+    const std::string& s = node.Scalar();
+    if (node.Tag() == "!")
+      fail(node, field, "expected a number, got the quoted string \"" + s + "\"");
+    std::string t = s;
+    if (!t.empty() && t[0] == '+') t.erase(0, 1);
+    static const std::set<std::string> specials{".inf",  ".Inf", ".INF", "-.inf", "-.Inf",
+                                                "-.INF", ".nan", ".NaN", ".NAN"};
+    if (specials.count(t)) fail(node, field, "must be finite, got " + s);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+    if (ec == std::errc::result_out_of_range) fail(node, field, "number out of range: " + s);
+    if (ec != std::errc() || end != t.data() + t.size() || t.empty())
+      fail(node, field, "expected a number, got '" + s + "'");
+    if (!std::isfinite(value)) fail(node, field, "must be finite, got " + s);
+    return value;
+  }
+
+  int integer(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (v != std::floor(v) || std::abs(v) > 1e9)
+      fail(node, field, "expected an integer, got " + node.Scalar());
+    return static_cast<int>(v);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a string, got " + kind(node));
+    return node.Scalar();
+  }
+
+  std::vector<std::string> names(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence()) fail(node, field, "expected a list of names, got " + kind(node));
+    std::vector<std::string> out;
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string where = field + "[" + std::to_string(i) + "]";
+      std::string name = text(node[i], where);
+      if (name.empty()) fail(node[i], where, "empty name");
+      if (!seen.insert(name).second) fail(node[i], where, "duplicate name '" + name + "'");
+      out.push_back(std::move(name));
+    }
+    return out;
+  }
+
+  // A row-major nested list, or {matrix-market: FILE}.
+  Eigen::MatrixXd matrix(const YAML::Node& node, const std::string& field) const {
+    if (node.IsMap()) {
+      require_keys(node, field, {"matrix-market"});
+      if (!node["matrix-market"]) fail(node, field + ".matrix-market", "missing");
+      const std::filesystem::path mtx =
+          base_ / text(node["matrix-market"], field + ".matrix-market");
+      try {
+        return read_matrix_market(mtx);
+      } catch (const InputError& e) {
+        fail(node["matrix-market"], field + ".matrix-market", e.what());
+      }
+    }
+    if (!node.IsSequence())
+      fail(node, field, "expected a matrix (a list of rows), got " + kind(node));
+    if (node.size() == 0) fail(node, field, "empty matrix");
+    const std::size_t rows = node.size();
+    std::size_t cols = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+      const std::string where = field + "[" + std::to_string(i) + "]";
+      if (!node[i].IsSequence())
+        fail(node[i], where, "expected a row (a list of numbers), got " + kind(node[i]));
+      if (i == 0) cols = node[i].size();
+      if (node[i].size() == 0) fail(node[i], where, "empty row");
+      if (node[i].size() != cols)
+        fail(node[i], where,
+             "row has " + std::to_string(node[i].size()) + " entries, row 0 has " +
+                 std::to_string(cols));
+    }
+    Eigen::MatrixXd M(rows, cols);
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t j = 0; j < cols; ++j)
+        M(i, j) =
+            number(node[i][j], field + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+    return M;
+  }
+
+  void require_shape(const YAML::Node& at, const std::string& field, const Eigen::MatrixXd& m,
+                     Eigen::Index rows, Eigen::Index cols) const {
+    if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
+      auto dim = [](Eigen::Index d) { return d >= 0 ? std::to_string(d) : std::string("*"); };
+      fail(at, field,
+           "expected a " + dim(rows) + "x" + dim(cols) + " matrix, got " +
+               std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
+    }
+  }
+
+  // A periodic matrix in any of the file forms; rows/cols < 0 mean "not yet known".
+  PeriodicMatrix periodic(const YAML::Node& node, const std::string& field, double period,
+                          Eigen::Index rows, Eigen::Index cols, bool allow_plain) const {
+    if (node.IsSequence() && allow_plain) {
+      Eigen::MatrixXd M = matrix(node, field);
+      require_shape(node, field, M, rows, cols);
+      return PeriodicMatrix::constant(period, std::move(M));
+    }
+    if (!node.IsMap())
+      fail(node, field,
+           std::string("expected a mapping with 'constant' or 'samples'") +
+               (allow_plain ? " or a matrix" : "") + ", got " + kind(node));
+    require_keys(node, field, {"constant", "harmonics", "samples", "interpolation"});
+    const bool harmonic_form = node["constant"] || node["harmonics"];
+    const bool sampled_form = node["samples"] || node["interpolation"];
+    if (harmonic_form && sampled_form)
+      fail(node, field, "give either constant/harmonics or samples/interpolation, not both");
+    if (sampled_form) {
+      if (!node["samples"]) fail(node, field + ".samples", "missing (required with interpolation)");
+      const YAML::Node list = node["samples"];
+      if (!list.IsSequence())
+        fail(list, field + ".samples", "expected a list of matrices, got " + kind(list));
+      if (list.size() == 0) fail(list, field + ".samples", "needs at least one sample");
+      std::vector<Eigen::MatrixXd> samples;
+      for (std::size_t j = 0; j < list.size(); ++j) {
+        const std::string where = field + ".samples[" + std::to_string(j) + "]";
+        Eigen::MatrixXd M = matrix(list[j], where);
+        if (j == 0) {
+          require_shape(list[j], where, M, rows, cols);
+          rows = M.rows(), cols = M.cols();
+        } else {
+          require_shape(list[j], where, M, rows, cols);
+        }
+        samples.push_back(std::move(M));
+      }
+      Interpolation interpolation = Interpolation::trigonometric;
+      if (node["interpolation"]) {
+        const std::string how = text(node["interpolation"], field + ".interpolation");
+        if (how == "piecewise-constant") {
+          interpolation = Interpolation::piecewise_constant;
+        } else if (how != "trigonometric") {
+          fail(node["interpolation"], field + ".interpolation",
+               "must be 'trigonometric' or 'piecewise-constant', got '" + how + "'");
+        }
+      }
+      return PeriodicMatrix::sampled(period, std::move(samples), interpolation);
+    }
+    if (!node["constant"])
+      fail(node, field + ".constant", "missing (the period average is required)");
+    Eigen::MatrixXd mean = matrix(node["constant"], field + ".constant");
+    require_shape(node["constant"], field + ".constant", mean, rows, cols);
+    std::vector<Harmonic> terms;
+    if (node["harmonics"]) {
+      const YAML::Node list = node["harmonics"];
+      if (!list.IsSequence())
+        fail(list, field + ".harmonics", "expected a list, got " + kind(list));
+      std::map<int, std::size_t> orders;
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string where = field + ".harmonics[" + std::to_string(k) + "]";
+        const YAML::Node term = list[k];
+        require_keys(term, where, {"order", "cos", "sin"});
+        if (!term["order"]) fail(term, where + ".order", "missing");
+        Harmonic h;
+        h.order = integer(term["order"], where + ".order");
+        if (h.order <= 0)
+          fail(term["order"], where + ".order",
+               "must be a positive integer, got " + std::to_string(h.order));
+        if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
+          fail(term["order"], where + ".order",
+               "order " + std::to_string(h.order) + " already given in harmonics[" +
+                   std::to_string(it->second) + "]");
+        for (const char* part : {"cos", "sin"}) {
+          Eigen::MatrixXd& target = std::string(part) == "cos" ? h.cos : h.sin;
+          if (term[part]) {
+            target = matrix(term[part], where + "." + part);
+            require_shape(term[part], where + "." + part, target, mean.rows(), mean.cols());
+          } else {
+            target = Eigen::MatrixXd::Zero(mean.rows(), mean.cols());
+          }
+        }
+        terms.push_back(std::move(h));
+      }
+    }
+    return PeriodicMatrix::harmonic(period, std::move(mean), std::move(terms));
+  }
+
+  Model model(const YAML::Node& root) const {
+    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
+    if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
+    require_keys(
+        root, "",
+        {"format", "name", "period", "omega", "states", "inputs", "outputs", "A", "B", "C"});
+    if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
+    const std::string format = text(root["format"], "format");
+    if (format != format_tag)
+      fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
+
+    Model m;
+    if (root["name"]) m.name = text(root["name"], "name");
+    if (root["period"] && root["omega"])
+      fail(root["omega"], "omega", "give either period or omega, not both");
+    if (root["period"]) {
+      m.period = number(root["period"], "period");
+      if (m.period <= 0.0)
+        fail(root["period"], "period", "must be > 0, got " + root["period"].Scalar());
+    } else if (root["omega"]) {
+      const double omega = number(root["omega"], "omega");
+      if (omega <= 0.0) fail(root["omega"], "omega", "must be > 0, got " + root["omega"].Scalar());
+      m.omega = omega;
+      m.period = 2.0 * std::numbers::pi / omega;
+    } else {
+      fail(root, "period", "missing (give period in s or omega in rad/s)");
+    }
+
+    if (!root["A"]) fail(root, "A", "missing");
+    m.A = periodic(root["A"], "A", m.period, -1, -1, false);
+    if (m.A.rows() != m.A.cols())
+      fail(root["A"], "A",
+           "must be square, got " + std::to_string(m.A.rows()) + "x" + std::to_string(m.A.cols()));
+    const Eigen::Index n = m.A.rows();
+    if (root["B"]) m.B = periodic(root["B"], "B", m.period, n, -1, true);
+    if (root["C"]) m.C = periodic(root["C"], "C", m.period, -1, n, true);
+
+    if (root["states"]) {
+      m.states = names(root["states"], "states");
+      if (static_cast<Eigen::Index>(m.states.size()) != n)
+        fail(root["states"], "states",
+             std::to_string(m.states.size()) + " names for " + std::to_string(n) + " states");
+    }
+    if (root["inputs"]) {
+      m.inputs = names(root["inputs"], "inputs");
+      if (!m.B) fail(root["inputs"], "inputs", "named inputs need a B matrix");
+      if (static_cast<Eigen::Index>(m.inputs.size()) != m.B->cols())
+        fail(root["inputs"], "inputs",
+             std::to_string(m.inputs.size()) + " names for " + std::to_string(m.B->cols()) +
+                 " inputs (columns of B)");
+    }
+    if (root["outputs"]) {
+      m.outputs = names(root["outputs"], "outputs");
+      if (!m.C) fail(root["outputs"], "outputs", "named outputs need a C matrix");
+      if (static_cast<Eigen::Index>(m.outputs.size()) != m.C->rows())
+        fail(root["outputs"], "outputs",
+             std::to_string(m.outputs.size()) + " names for " + std::to_string(m.C->rows()) +
+                 " outputs (rows of C)");
+    }
+    return m;
+  }
+
+ private:
+  std::string file_;
+  std::filesystem::path base_;
+};
+
+// ---- writing ---------------------------------------------------------------------------------
+
+std::string number_text(double x) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, ec == std::errc() ? end : buffer);
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+          out += hex;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string matrix_text(const Eigen::MatrixXd& M) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    out += i ? ", [" : "[";
+    for (Eigen::Index j = 0; j < M.cols(); ++j)
+      out += (j ? ", " : "") + number_text(M(i, j));
+    out += "]";
+  }
+  return out + "]";
+}
+
+void write_periodic(std::ostringstream& out, const std::string& key, const PeriodicMatrix& P) {
+  if (P.form() == PeriodicMatrix::Form::callable)
+    throw InputError("", key, "a callable matrix has no file form and cannot be saved");
+  out << key << ":\n";
+  if (P.form() == PeriodicMatrix::Form::sampled) {
+    out << "  samples:\n";
+    for (const auto& s : P.samples())
+      out << "    - " << matrix_text(s) << "\n";
+    out << "  interpolation: "
+        << (P.interpolation() == Interpolation::trigonometric ? "trigonometric"
+                                                              : "piecewise-constant")
+        << "\n";
+    return;
+  }
+  out << "  constant: " << matrix_text(P.constant_term()) << "\n";
+  if (!P.harmonics().empty()) {
+    out << "  harmonics:\n";
+    for (const Harmonic& h : P.harmonics()) {
+      out << "    - order: " << h.order << "\n";
+      out << "      cos: " << matrix_text(h.cos) << "\n";
+      out << "      sin: " << matrix_text(h.sin) << "\n";
+    }
+  }
+}
+
+void write_names(std::ostringstream& out, const std::string& key,
+                 const std::vector<std::string>& names) {
+  if (names.empty()) return;
+  out << key << ": [";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out << (i ? ", " : "") << quoted(names[i]);
+  out << "]\n";
+}
+
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& source,
+                  const std::filesystem::path& base_folder) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
+                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  return Reader(source, base_folder).model(root);
+}
+
+Model load_model(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(file, "", "is a folder, not a model file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot open for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  const std::string text = content.str();
+  if (text.find('\0') != std::string::npos)
+    throw InputError(file, "", "binary data, not a YAML/JSON model file");
+  return parse_model(text, file, path.has_parent_path() ? path.parent_path() : ".");
+}
+
+std::string format_model(const Model& model) {
+  std::ostringstream out;
+  out << "format: " << format_tag << "\n";
+  if (!model.name.empty()) out << "name: " << quoted(model.name) << "\n";
+  if (model.omega)
+    out << "omega: " << number_text(*model.omega) << "\n";
+  else
+    out << "period: " << number_text(model.period) << "\n";
+  write_names(out, "states", model.states);
+  write_names(out, "inputs", model.inputs);
+  write_names(out, "outputs", model.outputs);
+  write_periodic(out, "A", model.A);
+  if (model.B) write_periodic(out, "B", *model.B);
+  if (model.C) write_periodic(out, "C", *model.C);
+  return out.str();
+}
+
+void save_model(const Model& model, const std::filesystem::path& path) {
+  write_file_atomically(path, format_model(model));
+}
+
+}  // namespace floquet

@@ -1,0 +1,30 @@
+include(GoogleTest)
+
+add_executable(test_linalg
+  lib/test_expm.cpp
+  lib/test_logm.cpp
+  lib/test_eigen.cpp
+  lib/test_periodic_schur.cpp)
+target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
+gtest_discover_tests(test_linalg DISCOVERY_TIMEOUT 60)
+
+add_executable(test_periodic
+  periodic/test_periodic_matrix.cpp
+  periodic/test_model_file.cpp
+  periodic/test_monodromy.cpp
+  periodic/test_exponents.cpp)
+target_include_directories(test_periodic PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
+target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
+target_compile_definitions(test_periodic PRIVATE
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_periodic DISCOVERY_TIMEOUT 60)
+
+add_executable(test_cli tools/test_cli.cpp)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main floquet_warnings)
+target_compile_definitions(test_cli PRIVATE
+  FLOQUET_CLI="$<TARGET_FILE:floquet>"
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(test_cli floquet)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,6 @@
+format: floquet-model/1
+period: 3.141592653589793
+A:
+  samples:
+    - [[0, 1], [-1, 0]]
+  interpolation: linear

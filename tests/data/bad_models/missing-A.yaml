@@ -1,0 +1,3 @@
+format: floquet-model/1
+period: 3.141592653589793
+states: [x, v]

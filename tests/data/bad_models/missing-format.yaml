@@ -1,0 +1,3 @@
+period: 1
+A:
+  constant: [[0, 1], [-1, 0]]

@@ -1,0 +1,2 @@
+format: [floquet-model/1
+period: {3

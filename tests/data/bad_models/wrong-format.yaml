@@ -1,0 +1,4 @@
+format: floquet-model/2
+period: 1
+A:
+  constant: [[0, 1], [-1, 0]]

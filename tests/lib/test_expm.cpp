@@ -1,0 +1,104 @@
+#include "floquet/linalg/expm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using floquet::linalg::expm;
+using floquet::linalg::precise_expm;
+
+double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / b.norm();
+}
+
+// exp(θ [[a, b], [−b, a]]) = e^{aθ} [[cos bθ, sin bθ], [−sin bθ, cos bθ]].
+Eigen::MatrixXd rotation_exponential(double a, double b, double theta) {
+  Eigen::MatrixXd E(2, 2);
+  E << std::cos(b * theta), std::sin(b * theta), -std::sin(b * theta), std::cos(b * theta);
+  return std::exp(a * theta) * E;
+}
+
+Eigen::MatrixXd nonnormal_test_matrix() {
+  // V diag(λ) V⁻¹ with a non-orthogonal V: exact exponential V diag(e^λ) V⁻¹.
+  Eigen::MatrixXd V(3, 3);
+  V << 1, 2, 0, 0, 1, 3, 1, 0, 1;
+  return V;
+}
+
+TEST(Expm, MatchesClosedFormForRotationBlock) {
+  Eigen::MatrixXd A(2, 2);
+  A << -0.3, 2.0, -2.0, -0.3;
+  EXPECT_LT(relative_error(expm(1.7 * A), rotation_exponential(-0.3, 2.0, 1.7)), 1e-14);
+}
+
+TEST(Expm, MatchesEigenDecompositionForNonNormalMatrix) {
+  const Eigen::MatrixXd V = nonnormal_test_matrix();
+  const Eigen::Vector3d lambda(-2.0, 0.5, 1.5);
+  const Eigen::MatrixXd A = V * lambda.asDiagonal() * V.inverse();
+  const Eigen::MatrixXd exact = V * lambda.array().exp().matrix().asDiagonal() * V.inverse();
+  EXPECT_LT(relative_error(expm(A), exact), 1e-13);
+}
+
+TEST(Expm, NilpotentJordanBlockIsFiniteSeries) {
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(3, 3);
+  N(0, 1) = 1.0, N(1, 2) = 1.0;
+  Eigen::MatrixXd exact = Eigen::MatrixXd::Identity(3, 3) + N;
+  exact(0, 2) = 0.5;
+  EXPECT_LT(relative_error(expm(N), exact), 1e-15);
+}
+
+TEST(Expm, RejectsNonSquare) {
+  EXPECT_THROW(expm(Eigen::MatrixXd::Zero(2, 3)), std::invalid_argument);
+}
+
+TEST(PreciseExpm, AgreesWithPadeToRounding) {
+  const Eigen::MatrixXd V = nonnormal_test_matrix();
+  const Eigen::Vector3d lambda(-2.0, 0.5, 1.5);
+  const Eigen::MatrixXd A = V * lambda.asDiagonal() * V.inverse();
+  const Eigen::MatrixXd exact =
+      V * (0.8 * lambda).array().exp().matrix().asDiagonal() * V.inverse();
+  const auto r = precise_expm(A, 0.8);
+  EXPECT_EQ(
+      r.halvings,
+      20 + static_cast<int>(std::ceil(std::log2((A * 0.8).cwiseAbs().colwise().sum().maxCoeff()))));
+  EXPECT_LT(relative_error(r.value(), exact), 1e-13);
+}
+
+TEST(PreciseExpm, IncrementStorageKeepsDigitsThatNaiveFormLoses) {
+  // For a small matrix the increment T − I carries the information; the naive form
+  // (I + T_a)^(2^N) evaluated by squaring the full matrix loses about 6 digits with N = 20.
+  Eigen::MatrixXd A(3, 3);
+  A << 0.1, 0.3, 0.0, -0.2, 0.05, 0.1, 0.0, 0.4, -0.3;
+  const double tau = 1.0;
+  const Eigen::MatrixXd exact = expm(A * tau);
+  const auto r = precise_expm(A, tau, {20});
+  const double increment_error = relative_error(r.value(), exact);
+
+  const Eigen::MatrixXd X = A * std::ldexp(tau, -20);
+  Eigen::MatrixXd T =
+      Eigen::MatrixXd::Identity(3, 3) + X + X * X / 2.0 + X * X * X / 6.0 + X * X * X * X / 24.0;
+  for (int i = 0; i < 20; ++i)
+    T = T * T;
+  const double naive_error = relative_error(T, exact);
+  EXPECT_LT(increment_error, 1e-14);
+  EXPECT_GT(naive_error, 100.0 * increment_error);
+}
+
+TEST(PreciseExpm, TaylorStartConvergesWithOrderFourPerHalving) {
+  // With N halvings the Taylor truncation error per sub-step is O((τ/2^N)^5), 2^N sub-steps:
+  // total O(2^{−4N}), i.e. a factor 16 per extra halving while truncation dominates.
+  Eigen::MatrixXd A(2, 2);
+  A << -0.5, 3.0, -3.0, -0.5;
+  const Eigen::MatrixXd exact = rotation_exponential(-0.5, 3.0, 1.0);
+  std::vector<double> errors;
+  for (int n = 1; n <= 4; ++n)
+    errors.push_back(relative_error(precise_expm(A, 1.0, {n}).value(), exact));
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    const double order = std::log2(errors[k - 1] / errors[k]);
+    EXPECT_NEAR(order, 4.0, 0.3) << "halvings " << k << " -> " << k + 1;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+#include "floquet/monodromy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "floquet/errors.hpp"
+#include "floquet/linalg/expm.hpp"
+#include "lyapunov.hpp"
+
+namespace {
+
+using namespace floquet;
+constexpr double pi = std::numbers::pi;
+
+// A smooth, non-commuting 2×2 system with an exact monodromy exp(A_lti P).
+struct RotatingSystem {
+  double P = 1.7;
+  Eigen::MatrixXd A_lti = (Eigen::MatrixXd(2, 2) << -0.3, 1.0, -2.0, -0.5).finished();
+  Eigen::MatrixXd G = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, -1.0, 0.0).finished();
+  PeriodicMatrix A = floquet::testing::lyapunov_transformed(A_lti, G, P);
+  Eigen::MatrixXd exact() const { return linalg::expm(A_lti * P); }
+};
+
+TEST(StepGrid, UniformWithoutBreakpointsAndAlignedWithThem) {
+  const auto A = PeriodicMatrix::constant(2.0, Eigen::MatrixXd::Identity(1, 1));
+  const auto grid = step_grid(A, 4);
+  ASSERT_EQ(grid.size(), 5u);
+  EXPECT_EQ(grid.front(), 0.0);
+  EXPECT_EQ(grid.back(), 2.0);
+  EXPECT_DOUBLE_EQ(grid[1], 0.5);
+
+  const auto S =
+      PeriodicMatrix::sampled(3.0,
+                              {Eigen::MatrixXd::Ones(1, 1), 2 * Eigen::MatrixXd::Ones(1, 1),
+                               3 * Eigen::MatrixXd::Ones(1, 1)},
+                              Interpolation::piecewise_constant);
+  const auto g = step_grid(S, 7);  // ceil(7/3) = 3 steps per segment
+  ASSERT_EQ(g.size(), 10u);
+  EXPECT_EQ(g[3], 1.0);
+  EXPECT_EQ(g[6], 2.0);
+  EXPECT_THROW(step_grid(S, 0), InputError);
+}
+
+TEST(Monodromy, ConstantSystemIsExactForAnyStepCount) {
+  Eigen::MatrixXd A0(3, 3);
+  A0 << -1, 2, 0, -2, -1, 0.5, 0, 0.3, -4;
+  const auto A = PeriodicMatrix::constant(1.3, A0);
+  SteppingOptions options;
+  options.steps = 3;
+  const Eigen::MatrixXd M = monodromy(A, options);
+  const Eigen::MatrixXd exact = linalg::expm(A0 * 1.3);
+  EXPECT_LT((M - exact).norm() / exact.norm(), 1e-14);
+}
+
+TEST(Monodromy, Magnus4ConvergesWithOrderFour) {
+  const RotatingSystem s;
+  std::vector<double> errors;
+  for (int m : {32, 64, 128, 256}) {
+    SteppingOptions options;
+    options.steps = m;
+    errors.push_back((monodromy(s.A, options) - s.exact()).norm() / s.exact().norm());
+  }
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    const double order = std::log2(errors[k - 1] / errors[k]);
+    EXPECT_NEAR(order, 4.0, 0.3) << "between " << errors[k - 1] << " and " << errors[k];
+  }
+  EXPECT_LT(errors.back(), 1e-8);
+}
+
+TEST(Monodromy, FactorsAreIdenticalForAnyThreadCount) {
+  const RotatingSystem s;
+  SteppingOptions one, two;
+  one.steps = two.steps = 200;
+  one.threads = 1;
+  two.threads = 2;
+  const StepFactors a = step_factors(s.A, one), b = step_factors(s.A, two);
+  ASSERT_EQ(a.steps(), b.steps());
+  for (int k = 0; k < a.steps(); ++k)
+    ASSERT_EQ(a.factors[k], b.factors[k]) << "factor " << k;
+}
+
+TEST(Monodromy, GroupedFactorsKeepTheProduct) {
+  const RotatingSystem s;
+  SteppingOptions options;
+  options.steps = 256;
+  const StepFactors f = step_factors(s.A, options);
+  const auto groups = grouped_factors(f, 1e3);
+  EXPECT_LT(groups.size(), f.factors.size());
+  EXPECT_GT(groups.size(), 1u);
+  Eigen::MatrixXd product = Eigen::MatrixXd::Identity(2, 2);
+  for (const auto& g : groups) {
+    product = g * product;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(g);
+    EXPECT_LE(svd.singularValues()(0) / svd.singularValues()(1), 1e3 * (1 + 1e-12));
+  }
+  EXPECT_LT((product - monodromy(f)).norm() / product.norm(), 1e-13);
+  EXPECT_EQ(grouped_factors(f, 1.0).size(), f.factors.size());
+}
+
+TEST(Monodromy, PiecewiseConstantIsExactWhenStepsRespectBreakpoints) {
+  Eigen::MatrixXd A1(2, 2), A2(2, 2);
+  A1 << 0, 1, -4, -0.2;
+  A2 << 0, 1, 1, 0;
+  const auto A = PeriodicMatrix::sampled(2.0, {A1, A2}, Interpolation::piecewise_constant);
+  SteppingOptions options;
+  options.steps = 2;
+  const Eigen::MatrixXd exact = linalg::expm(A2) * linalg::expm(A1);
+  EXPECT_LT((monodromy(A, options) - exact).norm() / exact.norm(), 1e-14);
+}
+
+TEST(Monodromy, RejectsNonSquare) {
+  const auto A = PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Zero(2, 3));
+  EXPECT_THROW(step_factors(A), InputError);
+}
+
+TEST(Monodromy, NonFiniteFactorIsNumericalError) {
+  const auto A = PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Constant(1, 1, 1e300));
+  SteppingOptions options;
+  options.steps = 1;
+  EXPECT_THROW(step_factors(A, options), NumericalError);
+}
+
+}  // namespace

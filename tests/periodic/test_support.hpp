@@ -1,0 +1,60 @@
+// Helpers shared by the periodic-layer tests.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace floquet::testing {
+
+inline std::filesystem::path examples_dir() {
+  return FLOQUET_EXAMPLES_DIR;
+}
+inline std::filesystem::path bad_models_dir() {
+  return std::filesystem::path(FLOQUET_TEST_DATA_DIR) / "bad_models";
+}
+
+struct BadModelCase {
+  std::string file;    // name inside bad_models/
+  std::string field;   // key path the message must name (may be empty)
+  std::string reason;  // words the message must contain
+};
+
+// Reads bad_models/MANIFEST.tsv (file, key path, reason; '#' lines are comments).
+inline std::vector<BadModelCase> bad_model_cases() {
+  std::ifstream in(bad_models_dir() / "MANIFEST.tsv");
+  std::vector<BadModelCase> cases;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> parts;
+    std::stringstream fields(line);
+    std::string part;
+    while (std::getline(fields, part, '\t'))
+      parts.push_back(part);
+    parts.resize(3);
+    cases.push_back({parts[0], parts[1], parts[2]});
+  }
+  return cases;
+}
+
+// A fresh empty folder under the system temporary folder, removed by the destructor.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "floquet-test-XXXXXX").string();
+    path_ = mkdtemp(pattern.data());
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace floquet::testing

@@ -1,0 +1,173 @@
+// End-to-end tests of the floquet CLI: exit codes, messages and output formats.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "../periodic/test_support.hpp"
+
+namespace {
+
+using floquet::testing::bad_model_cases;
+using floquet::testing::bad_models_dir;
+using floquet::testing::examples_dir;
+using floquet::testing::TemporaryFolder;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+CliRun floquet_cli(const std::vector<std::string>& args) {
+  TemporaryFolder folder;
+  std::string command = quote(FLOQUET_CLI);
+  // append() rather than chained operator+: GCC 12 reports a false -Wrestrict on the latter.
+  for (const auto& a : args)
+    command.append(" ").append(quote(a));
+  command.append(" >").append(quote((folder.path() / "out").string()));
+  command.append(" 2>").append(quote((folder.path() / "err").string())).append(" </dev/null");
+  const int status = std::system(command.c_str());
+  CliRun r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(folder.path() / "out");
+  r.err = slurp(folder.path() / "err");
+  return r;
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s)
+    n += c == '\n';
+  return n;
+}
+
+// The first exponent's real part in a --json output.
+double first_exponent_real(const std::string& json) {
+  const std::regex pattern("\"exponents\": \\[\\s*\\[([-+0-9.eE]+)");
+  std::smatch match;
+  if (!std::regex_search(json, match, pattern)) return std::nan("");
+  return std::stod(match[1]);
+}
+
+TEST(Cli, ExponentsTableOnEveryExample) {
+  for (const auto& entry : std::filesystem::directory_iterator(examples_dir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const CliRun r = floquet_cli({"exponents", entry.path().string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("multiplier"), std::string::npos);
+    EXPECT_NE(r.out.find("Liouville check"), std::string::npos);
+    EXPECT_NE(r.out.find("stability: "), std::string::npos);
+    EXPECT_NE(r.out.find("error estimate"), std::string::npos);
+  }
+}
+
+TEST(Cli, JsonHasTheDocumentedKeys) {
+  const CliRun r =
+      floquet_cli({"exponents", (examples_dir() / "markus-yamabe.yaml").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"model\": \"markus-yamabe\"", "\"n\": 2", "\"period\": ",
+                          "\"method\": \"magnus4\"", "\"steps\": ", "\"error_estimate\": ",
+                          "\"multipliers\": ", "\"exponents\": ", "\"stability\": \"unstable\"",
+                          "\"liouville\": ", "\"sum_exponents\": ", "\"mean_trace\": "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  EXPECT_NEAR(first_exponent_real(r.out), 0.5, 1e-9);
+}
+
+TEST(Cli, FixedStepsAreReported) {
+  const CliRun r = floquet_cli(
+      {"exponents", (examples_dir() / "damped-mathieu.yaml").string(), "--steps", "100", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"steps\": 100,"), std::string::npos) << r.out;
+}
+
+TEST(Cli, StiffExampleWithDefaults) {
+  const CliRun r =
+      floquet_cli({"exponents", (examples_dir() / "colaneri-stiff.yaml").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::regex second("\"exponents\": \\[\\s*\\[[^\\]]*\\],\\s*\\[([-+0-9.eE]+)");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(r.out, match, second)) << r.out;
+  EXPECT_NEAR(std::stod(match[1]), -24.0, 1e-8);
+}
+
+TEST(Cli, StepCapWarnsOnStderr) {
+  const CliRun r = floquet_cli({"exponents", (examples_dir() / "colaneri-stiff.yaml").string(),
+                                "--tol", "1e-15", "--max-steps", "128"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("warning: step cap reached"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("NOT CONVERGED"), std::string::npos);
+}
+
+TEST(Cli, EveryBadModelExitsTwoWithOneLineNamingFileAndKey) {
+  const auto cases = bad_model_cases();
+  ASSERT_GE(cases.size(), 15u);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.file);
+    const std::string path = (bad_models_dir() / c.file).string();
+    const CliRun r = floquet_cli({"exponents", path});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("floquet: error: " + path, 0), 0u) << r.err;
+    if (!c.field.empty()) {
+      EXPECT_NE(r.err.find(": " + c.field + ": "), std::string::npos) << r.err;
+    }
+    EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
+  }
+}
+
+TEST(Cli, MissingFileAndFolder) {
+  const CliRun missing = floquet_cli({"exponents", "/nonexistent/model.yaml"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/model.yaml: no such file"), std::string::npos)
+      << missing.err;
+  const CliRun folder = floquet_cli({"exponents", examples_dir().string()});
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_NE(folder.err.find("is a folder"), std::string::npos) << folder.err;
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{},
+                                             {"exponents"},
+                                             {"no-such-command"},
+                                             {"exponents", model, "--steps", "-1"},
+                                             {"exponents", model, "--steps", "ten"},
+                                             {"exponents", model, "--tol", "0"},
+                                             {"exponents", model, "--no-such-flag"},
+                                             {"exponents", model, "--method", "rk4-bogus"}}) {
+    const CliRun r = floquet_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << "args: " << ::testing::PrintToString(args) << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+TEST(Cli, HelpExitsZero) {
+  const CliRun r = floquet_cli({"exponents", "--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--steps"), std::string::npos);
+}
+
+}  // namespace

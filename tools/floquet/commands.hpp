@@ -1,0 +1,16 @@
+// Subcommands of the floquet CLI. Each registers its options on the app and returns the action to
+// run after parsing; actions return the process exit code.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace floquet::cli {
+
+using Action = std::function<int()>;
+
+// `floquet exponents MODEL [--steps N] [--tol T] [--method M] [--max-steps N] [--json]`
+Action add_exponents_command(CLI::App& app);
+
+}  // namespace floquet::cli

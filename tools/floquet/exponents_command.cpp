@@ -1,0 +1,149 @@
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/exponents.hpp"
+#include "floquet/model_file.hpp"
+#include "json_writer.hpp"
+
+namespace floquet::cli {
+namespace {
+
+struct ExponentsArguments {
+  std::string model;
+  int steps = 0;
+  double tolerance = 1e-10;
+  int max_steps = 1 << 16;
+  std::string method = "magnus4";
+  bool json = false;
+};
+
+std::string complex_text(std::complex<double> z, int digits) {
+  char buffer[96];
+  if (z.imag() == 0.0)
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, z.real());
+  else
+    std::snprintf(buffer, sizeof buffer, "%.*g %c %.*gi", digits, z.real(),
+                  z.imag() < 0 ? '-' : '+', digits, std::abs(z.imag()));
+  return buffer;
+}
+
+// |Θ| = exp(Re ln Θ), written in scientific form when it is far from 1.
+std::string modulus_text(double log_modulus) {
+  char buffer[64];
+  if (std::abs(log_modulus) > 700) {
+    // Beyond the double range: mantissa and decimal exponent from the logarithm.
+    const double log10_value = log_modulus / std::log(10.0);
+    const double e = std::floor(log10_value);
+    std::snprintf(buffer, sizeof buffer, "%.6fe%+.0f", std::pow(10.0, log10_value - e), e);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.10g", std::exp(log_modulus));
+  }
+  return buffer;
+}
+
+void print_table(const Model& model, const ExponentResult& r, double tolerance) {
+  std::printf("model: %s (n = %ld, period = %.10g s)\n",
+              model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
+              r.period);
+  std::printf("method: %s, steps: %d, error estimate: %.2e (tolerance %.1e)%s\n\n",
+              to_string(r.rule).c_str(), r.steps, r.error_estimate, tolerance,
+              r.converged ? "" : "  NOT CONVERGED");
+  std::printf("  %3s  %-36s %-18s %-40s %s\n", "#", "multiplier", "|multiplier|", "exponent (1/s)",
+              "verdict");
+  for (Eigen::Index i = 0; i < r.exponents.size(); ++i) {
+    const std::string multiplier = std::abs(r.log_multipliers[i].real()) > 700
+                                       ? "(beyond double range, see exponent)"
+                                       : complex_text(r.multipliers[i], 12);
+    std::printf("  %3ld  %-36s %-18s %-40s %s\n", static_cast<long>(i + 1), multiplier.c_str(),
+                modulus_text(r.log_multipliers[i].real()).c_str(),
+                complex_text(r.exponents[i], 14).c_str(), to_string(r.verdicts[i]).c_str());
+  }
+  std::printf(
+      "\nLiouville check: sum of exponents %.12g, mean trace of A %.12g (difference %.1e)\n",
+      r.sum_exponents, r.mean_trace, std::abs(r.sum_exponents - r.mean_trace));
+  std::printf("stability: %s\n", to_string(r.stability).c_str());
+}
+
+void print_json(const Model& model, const ExponentResult& r, double tolerance) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("model").value(model.name);
+  w.key("n").value(static_cast<long long>(r.dimension));
+  w.key("period").value(r.period);
+  w.key("method").value(to_string(r.rule));
+  w.key("steps").value(r.steps);
+  w.key("error_estimate").value(r.error_estimate);
+  w.key("absolute_error_estimate").value(r.absolute_error_estimate);
+  w.key("tolerance").value(tolerance);
+  w.key("converged").value(r.converged);
+  w.key("multipliers").begin_array();
+  for (Eigen::Index i = 0; i < r.multipliers.size(); ++i)
+    w.value(r.multipliers[i]);
+  w.end_array();
+  w.key("log_multipliers").begin_array();
+  for (Eigen::Index i = 0; i < r.log_multipliers.size(); ++i)
+    w.value(r.log_multipliers[i]);
+  w.end_array();
+  w.key("exponents").begin_array();
+  for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
+    w.value(r.exponents[i]);
+  w.end_array();
+  w.key("verdicts").begin_array();
+  for (Stability v : r.verdicts)
+    w.value(to_string(v));
+  w.end_array();
+  w.key("stability").value(to_string(r.stability));
+  w.key("liouville").begin_object();
+  w.key("sum_exponents").value(r.sum_exponents);
+  w.key("mean_trace").value(r.mean_trace);
+  w.end_object();
+  w.key("warnings").begin_array();
+  for (const std::string& warning : r.warnings)
+    w.value(warning);
+  w.end_array();
+  w.end_object();
+  std::cout << w.str() << "\n";
+}
+
+}  // namespace
+
+Action add_exponents_command(CLI::App& app) {
+  auto args = std::make_shared<ExponentsArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "exponents", "Floquet multipliers and Poincaré exponents of the model's A(t)");
+  sub->add_option("MODEL", args->model, "model file (floquet-model/1, YAML or JSON)")->required();
+  sub->add_option("--steps", args->steps,
+                  "steps over one period; 0 = automatic until the error estimate meets --tol")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tol", args->tolerance, "relative tolerance of the exponents")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-steps", args->max_steps, "cap of the automatic step count")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--method", args->method, "step rule: magnus4");
+  sub->add_flag("--json", args->json, "print one JSON object instead of the table");
+
+  return [args]() {
+    const Model model = load_model(args->model);
+    ExponentOptions options;
+    options.rule = parse_step_rule(args->method);
+    options.steps = args->steps;
+    options.tolerance = args->tolerance;
+    options.max_steps = args->max_steps;
+    const ExponentResult result = poincare_exponents(model.A, options);
+    if (args->json) {
+      print_json(model, result, options.tolerance);
+    } else {
+      print_table(model, result, options.tolerance);
+    }
+    for (const std::string& warning : result.warnings)
+      std::cerr << "floquet: warning: " << warning << "\n";
+    return 0;
+  };
+}
+
+}  // namespace floquet::cli

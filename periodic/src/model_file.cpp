@@ -150,12 +150,13 @@ class Reader {
 
   void require_shape(const YAML::Node& at, const std::string& field, const Eigen::MatrixXd& m,
                      Eigen::Index rows, Eigen::Index cols) const {
-    if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
-      auto dim = [](Eigen::Index d) { return d >= 0 ? std::to_string(d) : std::string("*"); };
-      fail(at, field,
-           "expected a " + dim(rows) + "x" + dim(cols) + " matrix, got " +
-               std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
-    }
+    const std::string got = ", got " + std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+    if (rows >= 0 && cols >= 0 && (m.rows() != rows || m.cols() != cols))
+      fail(at, field, "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix" + got);
+    if (rows >= 0 && cols < 0 && m.rows() != rows)
+      fail(at, field, "expected " + std::to_string(rows) + " rows (one per state)" + got);
+    if (cols >= 0 && rows < 0 && m.cols() != cols)
+      fail(at, field, "expected " + std::to_string(cols) + " columns (one per state)" + got);
   }
 
   // A periodic matrix in any of the file forms; rows/cols < 0 mean "not yet known".

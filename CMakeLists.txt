@@ -38,6 +38,7 @@ find_package(SLICOT REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(periodic)

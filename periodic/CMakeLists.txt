@@ -5,6 +5,8 @@ add_library(floquet_periodic
   src/matrix_market.cpp
   src/atomic_file.cpp
   src/step_rules.cpp
+  src/pim_rule.cpp
+  src/npass_rule.cpp
   src/monodromy.cpp
   src/exponents.cpp
 )
@@ -12,4 +14,4 @@ add_library(floquet::periodic ALIAS floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE floquet_warnings yaml-cpp Threads::Threads)
+  PRIVATE floquet_warnings yaml-cpp Threads::Threads Boost::headers)

@@ -1,11 +1,18 @@
-// A 12-state linear time-periodic model shaped like a vehicle linearization, built so that its
+// 12-state linear time-periodic models shaped like a vehicle linearization, built so that their
 // Poincaré exponents are known exactly: an LTI system z' = A_lti z (velocities u, v, w, p, q, r
-// and positions X, Y, Z, φ, θ, ψ) seen through the periodic Lyapunov transformation
-// x = Q(t) z, Q(t) = exp(Ω G t), with G = R · blockdiag(J, J, J, 0) · Rᵀ, J = [[0, 1], [−1, 0]]
-// and R a fixed orthogonal matrix. Q is P-periodic and Q(0) = I, so
-//   A(t) = Ω G + Q(t) A_lti Q(t)ᵀ
-// has the exponents eig(A_lti) and the monodromy exp(A_lti P). Since G³ = −G,
-// Q(t) = I + sin(Ωt) G + (1 − cos(Ωt)) G², so A(t) is a harmonic series of orders 1 and 2.
+// and positions X, Y, Z, φ, θ, ψ) seen through a periodic Lyapunov transformation x = Q(t) z with
+// Q(0) = Q(P) = I. Then A(t) = Q' Q⁻¹ + Q A_lti Q⁻¹ has the exponents eig(A_lti) and the
+// monodromy exp(A_lti P).
+//
+// vehicle_periodic_matrix(): the shear Q(t) = I + ε sin(Ωt) N with N² = 0 (so Q⁻¹ = I − ε sin(Ωt)
+// N):
+//   A(t) = A_lti − (ε²/2) N A N + εΩ N cos Ωt + ε [N, A] sin Ωt + (ε²/2) N A N cos 2Ωt
+// — a mean plus first and second harmonics of moderate size, as a paddle-driven linearization has.
+//
+// rotating_vehicle_periodic_matrix(): the rotation Q(t) = exp(Ω G t), G = R · blockdiag(J, J, J, 0)
+// · Rᵀ, J = [[0, 1], [−1, 0]]; since G³ = −G, Q = I + sin(Ωt) G + (1 − cos Ωt) G² and
+//   A(t) = Ω G + Q A_lti Qᵀ,
+// dominated by the fast frame rotation ΩG (a rotor-like, harder case).
 #pragma once
 
 #include <cmath>
@@ -46,7 +53,7 @@ inline Eigen::MatrixXd vehicle_mixing_rotation() {
   return qr.householderQ() * Eigen::MatrixXd::Identity(12, 12);
 }
 
-inline Eigen::MatrixXd vehicle_generator() {
+inline Eigen::MatrixXd vehicle_rotation_generator() {
   Eigen::MatrixXd block = Eigen::MatrixXd::Zero(12, 12);
   for (int k = 0; k < 3; ++k) {
     block(2 * k, 2 * k + 1) = 1.0;
@@ -57,22 +64,22 @@ inline Eigen::MatrixXd vehicle_generator() {
 }
 
 // Q(t) = exp(Ω G t) in closed form.
-inline Eigen::MatrixXd vehicle_transformation(double t) {
+inline Eigen::MatrixXd vehicle_rotation(double t) {
   const double omega = 2.0 * std::numbers::pi / vehicle_period;
-  const Eigen::MatrixXd G = vehicle_generator();
+  const Eigen::MatrixXd G = vehicle_rotation_generator();
   return Eigen::MatrixXd::Identity(12, 12) + std::sin(omega * t) * G +
          (1.0 - std::cos(omega * t)) * (G * G);
 }
 
 // A(t) = Ω G + Q A_lti Qᵀ as an exact harmonic series (orders 1 and 2), obtained from 8 samples
 // of the band-limited function (exact up to rounding).
-inline PeriodicMatrix vehicle_periodic_matrix() {
+inline PeriodicMatrix rotating_vehicle_periodic_matrix() {
   const double omega = 2.0 * std::numbers::pi / vehicle_period;
-  const Eigen::MatrixXd G = vehicle_generator();
+  const Eigen::MatrixXd G = vehicle_rotation_generator();
   const Eigen::MatrixXd A_lti = vehicle_lti_matrix();
   std::vector<Eigen::MatrixXd> samples;
   for (int j = 0; j < 8; ++j) {
-    const Eigen::MatrixXd Q = vehicle_transformation(vehicle_period * j / 8.0);
+    const Eigen::MatrixXd Q = vehicle_rotation(vehicle_period * j / 8.0);
     samples.push_back(omega * G + Q * A_lti * Q.transpose());
   }
   const PeriodicMatrix fit = PeriodicMatrix::sampled(vehicle_period, samples);
@@ -85,6 +92,27 @@ inline PeriodicMatrix vehicle_periodic_matrix() {
   for (const Harmonic& h : fit.harmonics())
     if (h.order <= 2) terms.push_back({h.order, clean(h.cos), clean(h.sin)});
   return PeriodicMatrix::harmonic(vehicle_period, clean(fit.constant_term()), terms);
+}
+
+inline constexpr double vehicle_shear_amplitude = 0.15;  // ε
+
+// N = U S Vᵀ with U, V orthonormal column blocks of the mixing rotation, VᵀU = 0, so N² = 0.
+inline Eigen::MatrixXd vehicle_shear_generator() {
+  const Eigen::MatrixXd R = vehicle_mixing_rotation();
+  Eigen::MatrixXd S(3, 3);
+  S << 1.0, 0.5, -0.3, 0.2, -1.0, 0.4, 0.7, 0.1, 0.8;
+  return R.leftCols(3) * S * R.middleCols(3, 3).transpose();
+}
+
+inline PeriodicMatrix vehicle_periodic_matrix() {
+  const double omega = 2.0 * std::numbers::pi / vehicle_period;
+  const double eps = vehicle_shear_amplitude;
+  const Eigen::MatrixXd A = vehicle_lti_matrix();
+  const Eigen::MatrixXd N = vehicle_shear_generator();
+  const Eigen::MatrixXd NAN_ = N * A * N;
+  std::vector<Harmonic> terms{{1, eps * omega * N, eps * (N * A - A * N)},
+                              {2, 0.5 * eps * eps * NAN_, Eigen::MatrixXd::Zero(12, 12)}};
+  return PeriodicMatrix::harmonic(vehicle_period, A - 0.5 * eps * eps * NAN_, terms);
 }
 
 }  // namespace floquet::examples

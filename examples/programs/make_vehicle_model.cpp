@@ -1,6 +1,7 @@
-// Writes examples/models/vehicle-12-state.yaml: the 12-state Lyapunov-transformed vehicle-like
-// model of lyapunov_vehicle.hpp, and prints its exact exponents eig(A_lti).
-//   make_vehicle_model OUT.yaml
+// Writes the two 12-state example models of lyapunov_vehicle.hpp and prints their exact
+// exponents eig(A_lti):
+//   make_vehicle_model OUT_FOLDER   (writes vehicle-12-state.yaml, vehicle-12-state-rotating.yaml)
+#include <filesystem>
 #include <iostream>
 
 #include "floquet/errors.hpp"
@@ -10,16 +11,22 @@
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: make_vehicle_model OUT.yaml\n";
+    std::cerr << "usage: make_vehicle_model OUT_FOLDER\n";
     return 2;
   }
+  const std::filesystem::path folder = argv[1];
   floquet::Model model;
-  model.name = "vehicle-12-state (Lyapunov-transformed LTI; exact exponents = eig(A_lti))";
   model.period = floquet::examples::vehicle_period;
   model.states = {"u", "v", "w", "p", "q", "r", "X", "Y", "Z", "phi", "theta", "psi"};
-  model.A = floquet::examples::vehicle_periodic_matrix();
   try {
-    floquet::save_model(model, argv[1]);
+    model.name =
+        "vehicle-12-state (shear Lyapunov transform of an LTI model; exponents = eig(A_lti))";
+    model.A = floquet::examples::vehicle_periodic_matrix();
+    floquet::save_model(model, folder / "vehicle-12-state.yaml");
+    model.name =
+        "vehicle-12-state-rotating (rotating-frame Lyapunov transform; exponents = eig(A_lti))";
+    model.A = floquet::examples::rotating_vehicle_periodic_matrix();
+    floquet::save_model(model, folder / "vehicle-12-state-rotating.yaml");
   } catch (const floquet::InputError& e) {
     std::cerr << "make_vehicle_model: " << e.what() << "\n";
     return 2;

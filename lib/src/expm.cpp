@@ -1,14 +1,134 @@
 #include "floquet/linalg/expm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unsupported/Eigen/MatrixFunctions>
 
 namespace floquet::linalg {
 
+namespace {
+
+// Higham (2005), Table 2.3: the largest ‖A‖₁ for which the degree-m Padé approximant has backward
+// error below the unit roundoff.
+constexpr double theta3 = 1.495585217958292e-2;
+constexpr double theta5 = 2.539398330063230e-1;
+constexpr double theta7 = 9.504178996162932e-1;
+constexpr double theta9 = 2.097847961257068e0;
+constexpr double theta13 = 5.371920351148152e0;
+
+// Numerator coefficients b_k of the diagonal Padé approximants r_m = p_m(A) / p_m(−A).
+constexpr double b3[] = {120.0, 60.0, 12.0, 1.0};
+constexpr double b5[] = {30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0};
+constexpr double b7[] = {17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0};
+constexpr double b9[] = {17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0,
+                         2162160.0,     110880.0,     3960.0,       90.0,        1.0};
+constexpr double b13[] = {64764752532480000.0,
+                          32382376266240000.0,
+                          7771770303897600.0,
+                          1187353796428800.0,
+                          129060195264000.0,
+                          10559470521600.0,
+                          670442572800.0,
+                          33522128640.0,
+                          1323241920.0,
+                          40840800.0,
+                          960960.0,
+                          16380.0,
+                          182.0,
+                          1.0};
+
+// U (odd part, times A) and V (even part) of p_m(A) for m ≤ 9, from the even powers.
+void odd_even_parts(const Eigen::MatrixXd& A, const double* b, int m, ExpmWorkspace& w) {
+  const Eigen::Index n = A.rows();
+  const Eigen::MatrixXd* powers[] = {nullptr, &w.A2, &w.A4, &w.A6};
+  w.T.setIdentity(n, n);
+  w.T *= b[1];
+  w.V.setIdentity(n, n);
+  w.V *= b[0];
+  for (int k = 1; 2 * k <= m - 1; ++k) {
+    if (k <= 3) {
+      w.T.noalias() += b[2 * k + 1] * *powers[k];
+      w.V.noalias() += b[2 * k] * *powers[k];
+    } else {  // k = 4 (m = 9): A8 = A4²
+      w.U.noalias() = w.A4 * w.A4;
+      w.T.noalias() += b[9] * w.U;
+      w.V.noalias() += b[8] * w.U;
+    }
+  }
+  w.U.noalias() = A * w.T;
+}
+
+}  // namespace
+
+ExpmInfo expm_into(const Eigen::MatrixXd& A_in, Eigen::MatrixXd& result, ExpmWorkspace& w) {
+  if (A_in.rows() != A_in.cols()) throw std::invalid_argument("expm: matrix is not square");
+  const Eigen::Index n = A_in.rows();
+  ExpmInfo info;
+  if (n == 0) {
+    result.resize(0, 0);
+    return info;
+  }
+  const double norm = A_in.cwiseAbs().colwise().sum().maxCoeff();
+  if (!std::isfinite(norm)) throw std::invalid_argument("expm: matrix has non-finite entries");
+
+  const Eigen::MatrixXd* A = &A_in;
+  w.A2.noalias() = A_in * A_in;
+  if (norm <= theta9) {
+    const double* b = nullptr;
+    if (norm <= theta3) {
+      info.pade_degree = 3, b = b3;
+    } else if (norm <= theta5) {
+      info.pade_degree = 5, b = b5;
+    } else if (norm <= theta7) {
+      info.pade_degree = 7, b = b7;
+    } else {
+      info.pade_degree = 9, b = b9;
+    }
+    if (info.pade_degree >= 5) w.A4.noalias() = w.A2 * w.A2;
+    if (info.pade_degree >= 7) w.A6.noalias() = w.A4 * w.A2;
+    odd_even_parts(*A, b, info.pade_degree, w);
+  } else {
+    info.pade_degree = 13;
+    info.squarings = std::max(0, static_cast<int>(std::ceil(std::log2(norm / theta13))));
+    if (info.squarings > 0) {
+      // Scale A (and its square) by 2^-s; result is used as scratch for the scaled A.
+      result = std::ldexp(1.0, -info.squarings) * A_in;
+      w.A2 *= std::ldexp(1.0, -2 * info.squarings);
+      A = &result;
+    }
+    w.A4.noalias() = w.A2 * w.A2;
+    w.A6.noalias() = w.A4 * w.A2;
+    const double* b = b13;
+    w.T = b[13] * w.A6 + b[11] * w.A4 + b[9] * w.A2;
+    w.U.noalias() = w.A6 * w.T;
+    w.U += b[7] * w.A6 + b[5] * w.A4 + b[3] * w.A2;
+    w.U.diagonal().array() += b[1];
+    w.T.noalias() = *A * w.U;  // T = U13 (odd part)
+    w.V = b[12] * w.A6 + b[10] * w.A4 + b[8] * w.A2;
+    w.U.noalias() = w.A6 * w.V;
+    w.U += b[6] * w.A6 + b[4] * w.A4 + b[2] * w.A2;
+    w.U.diagonal().array() += b[0];
+    w.V.swap(w.U);  // V = V13
+    w.U.swap(w.T);  // U = U13
+  }
+  // r = (V − U)⁻¹ (V + U).
+  w.T = w.V - w.U;
+  w.lu.compute(w.T);
+  w.T = w.V + w.U;
+  result.resize(n, n);
+  result = w.lu.solve(w.T);
+  for (int k = 0; k < info.squarings; ++k) {
+    w.T.noalias() = result * result;
+    result.swap(w.T);
+  }
+  return info;
+}
+
 Eigen::MatrixXd expm(const Eigen::MatrixXd& A) {
-  if (A.rows() != A.cols()) throw std::invalid_argument("expm: matrix is not square");
-  return A.exp();
+  ExpmWorkspace workspace;
+  Eigen::MatrixXd result;
+  expm_into(A, result, workspace);
+  return result;
 }
 
 Eigen::MatrixXd PrecisionExpResult::value() const {

@@ -156,12 +156,28 @@ PeriodicSchurResult periodic_schur(const std::vector<Eigen::MatrixXd>& factors,
     LogEigenvalue first, second;
     if (trusted && beta[i] != 0.0 && beta[i + 1] != 0.0) {
       auto from_scaled = [&](int k) {
-        const std::complex<double> alpha(alphar[k], alphai[k]);
+        std::complex<double> alpha(alphar[k], alphai[k]);
+        // An imaginary part at rounding level is a real eigenvalue (a 2×2 block may hold two).
+        if (std::abs(alpha.imag()) <=
+            8.0 * std::numeric_limits<double>::epsilon() * std::abs(alpha.real()))
+          alpha.imag(0.0);
         return LogEigenvalue{std::log(std::abs(alpha) / std::abs(beta[k])) + scal[k] * ln2,
                              std::arg(alpha * (beta[k] < 0.0 ? -1.0 : 1.0))};
       };
       first = from_scaled(i);
       second = from_scaled(i + 1);
+      auto is_complex = [](const LogEigenvalue& e) {
+        return e.argument != 0.0 && std::abs(e.argument) != pi;
+      };
+      const bool both_complex = is_complex(first) && is_complex(second);
+      const double gap = std::abs(first.log_modulus - second.log_modulus);
+      if (both_complex && gap <= 1e-10 * std::max(1.0, std::abs(first.log_modulus))) {
+        // A conjugate pair has one modulus; MB03BD scales the two members separately.
+        const double log_modulus = 0.5 * (first.log_modulus + second.log_modulus);
+        const double argument = std::abs(first.argument);
+        first = {log_modulus, argument};
+        second = {log_modulus, -argument};
+      }
     } else {
       std::vector<Eigen::Matrix2d> blocks(P);
       for (int j = 0; j < P; ++j)

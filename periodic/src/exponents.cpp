@@ -35,9 +35,9 @@ Spectrum spectrum(const PeriodicMatrix& A, int steps, const ExponentOptions& opt
   stepping.rule = options.rule;
   stepping.steps = steps;
   stepping.threads = options.threads;
-  const StepFactors factors = step_factors(A, stepping);
+  stepping.rule_options = options.rule_options;
   const std::vector<Eigen::MatrixXd> groups =
-      grouped_factors(factors, options.group_condition_limit);
+      grouped_step_factors(A, stepping, options.group_condition_limit);
   Spectrum s;
   s.log_multipliers = log_multipliers(groups);
   s.factors_used = static_cast<int>(groups.size());
@@ -73,16 +73,28 @@ double largest_change(const Eigen::VectorXcd& coarse, const Eigen::VectorXcd& fi
   return worst;
 }
 
-// A first step count: Magnus needs h‖A‖ well below π, and h must resolve the highest harmonic.
+// An upper bound of sup_t ‖A(t)‖₂ (‖X‖₂ ≤ √(‖X‖₁‖X‖∞) per term).
+double two_norm_bound(const PeriodicMatrix& A) {
+  auto bound = [](const Eigen::MatrixXd& X) {
+    if (X.size() == 0) return 0.0;
+    return std::sqrt(X.cwiseAbs().colwise().sum().maxCoeff() *
+                     X.cwiseAbs().rowwise().sum().maxCoeff());
+  };
+  if (!A.has_harmonic_series()) return A.norm_bound();
+  double b = bound(A.constant_term());
+  for (const Harmonic& h : A.harmonics())
+    b += bound(h.cos) + bound(h.sin);
+  return b;
+}
+
+// A first step count: Magnus converges for h·sup‖A‖₂ < π (Moan–Niesen), kept at ≤ 2.5 here, and
+// the highest harmonic is resolved by at least six steps per its period.
 int initial_steps(const PeriodicMatrix& A) {
-  const double P = A.period();
-  const double by_norm = P * A.norm_bound();
-  const double by_harmonics = 2.0 * pi * A.highest_order();
-  const double wanted = std::max({16.0, by_norm, 2.0 * by_harmonics});
-  int m = 16;
-  while (m < wanted && m < (1 << 20))
-    m *= 2;
-  return std::max<int>(m, static_cast<int>(A.breakpoints().size()));
+  const double by_norm = A.period() * two_norm_bound(A) / 2.5;
+  const double by_harmonics = 6.0 * A.highest_order();
+  const double wanted = std::max({8.0, std::ceil(by_norm), by_harmonics});
+  return std::max(static_cast<int>(std::min(wanted, double(1 << 20))),
+                  static_cast<int>(A.breakpoints().size()));
 }
 
 std::string format_double(double x) {
@@ -143,22 +155,35 @@ ExponentResult poincare_exponents(const PeriodicMatrix& A, const ExponentOptions
     return s;
   };
 
+  // Step doubling. With d the change of the exponents from m to 2m steps and p the rule's order,
+  // the error of the 2m result is d / (2^p − 1) in the asymptotic regime, and the error of the m
+  // result is d · 2^p / (2^p − 1). When three levels show convergence much slower than h^p
+  // (pre-asymptotic), d itself is used.
+  const int order = nominal_order(options.rule);
+  const double gain = order > 0 ? std::ldexp(1.0, order) : 1.0;
   Spectrum chosen;
   double change = 0.0;
   if (options.steps > 0) {
     chosen = spectrum(A, options.steps, options);
     const Spectrum finer = spectrum(A, 2 * options.steps, options);
-    change = largest_change(chosen.log_multipliers, finer.log_multipliers, omega * P) / P;
+    const double d = largest_change(chosen.log_multipliers, finer.log_multipliers, omega * P) / P;
+    change = order > 0 ? d * gain / (gain - 1.0) : d;
     result.steps = options.steps;
     result.error_estimate = change / scale_of(finer.log_multipliers);
     result.converged = result.error_estimate <= options.tolerance;
   } else {
     int m = std::min(initial_steps(A), std::max(1, options.max_steps / 2));
     Spectrum coarse = spectrum(A, m, options);
+    double previous_d = -1.0;
     while (true) {
       Spectrum fine = spectrum(A, 2 * m, options);
-      change = largest_change(coarse.log_multipliers, fine.log_multipliers, omega * P) / P;
-      const double estimate = change / scale_of(fine.log_multipliers);
+      const double d = largest_change(coarse.log_multipliers, fine.log_multipliers, omega * P) / P;
+      const double scale = scale_of(fine.log_multipliers);
+      const bool rounding_level = d <= 1e-14 * scale;
+      const bool pre_asymptotic =
+          previous_d >= 0.0 && !rounding_level && previous_d < d * gain / 4.0;
+      change = (order > 0 && !pre_asymptotic) ? d / (gain - 1.0) : d;
+      const double estimate = change / scale;
       chosen = std::move(fine);
       result.steps = 2 * m;
       result.error_estimate = estimate;
@@ -171,6 +196,7 @@ ExponentResult poincare_exponents(const PeriodicMatrix& A, const ExponentOptions
         break;
       }
       coarse = std::move(chosen);
+      previous_d = d;
       m *= 2;
     }
   }

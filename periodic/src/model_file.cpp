@@ -152,7 +152,8 @@ class Reader {
                      Eigen::Index rows, Eigen::Index cols) const {
     const std::string got = ", got " + std::to_string(m.rows()) + "x" + std::to_string(m.cols());
     if (rows >= 0 && cols >= 0 && (m.rows() != rows || m.cols() != cols))
-      fail(at, field, "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix" + got);
+      fail(at, field,
+           "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix" + got);
     if (rows >= 0 && cols < 0 && m.rows() != rows)
       fail(at, field, "expected " + std::to_string(rows) + " rows (one per state)" + got);
     if (cols >= 0 && rows < 0 && m.cols() != cols)

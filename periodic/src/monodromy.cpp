@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -27,50 +28,53 @@ std::vector<double> step_grid(const PeriodicMatrix& A, int steps) {
   return grid;
 }
 
-StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options) {
+namespace {
+
+void require_square(const PeriodicMatrix& A) {
   if (A.rows() != A.cols())
     throw InputError(
         "", "A",
         "must be square, got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
-  StepFactors result;
-  result.rule = options.rule;
-  result.grid = step_grid(A, options.steps);
-  const int m = static_cast<int>(result.grid.size()) - 1;
-  result.factors.resize(m);
-  result.log_norms.resize(m);
+}
 
-  int threads = options.threads;
+// The number of threads to use for m steps of A (see SteppingOptions::threads).
+int thread_count(const PeriodicMatrix& A, int requested, int m) {
+  // A thread pays for itself once it gets some 50 µs of work; a step costs about 20 products
+  // of 2n³ flops (≈ 2 ns per 1000 flops here), so require m·n³ ≥ 2·10⁵ per thread. Checked
+  // first: hardware_concurrency() reads /sys on every call, which costs more than small problems.
+  const double flops_scale = static_cast<double>(m) * std::pow(static_cast<double>(A.rows()), 3);
+  const int affordable = std::max(1, static_cast<int>(flops_scale / 2e5));
+  if (affordable == 1) return 1;
+  int threads = requested;
   if (threads <= 0)
-    threads = A.form() == PeriodicMatrix::Form::callable
-                  ? 1
-                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // Below a few dozen steps thread start-up costs more than it saves.
-  threads = std::clamp(threads, 1, std::max(1, m / 32));
+    threads = A.form() == PeriodicMatrix::Form::callable ? 1
+                                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::clamp(threads, 1, affordable);
+}
 
-  auto work = [&](int first, int last) {
-    for (int k = first; k < last; ++k) {
-      StepTransition step = step_transition(options.rule, A, result.grid[k], result.grid[k + 1]);
-      if (!step.transition.allFinite())
-        throw NumericalError(
-            "step " + std::to_string(k + 1) + " on [" + std::to_string(result.grid[k]) + ", " +
-            std::to_string(result.grid[k + 1]) + "] s gave a non-finite transition matrix");
-      result.factors[k] = std::move(step.transition);
-      result.log_norms[k] = step.log_norm;
-    }
+// Runs task(i, workspace) for i in [0, tasks) on `threads` threads (contiguous ranges), each with
+// its own StepWorkspace; rethrows the first exception. The work of a task never depends on which
+// thread runs it, so results are identical for every thread count.
+void run_tasks(int tasks, int threads, const std::function<void(int, StepWorkspace&)>& task) {
+  auto range = [&](int first, int last) {
+    StepWorkspace workspace;
+    for (int i = first; i < last; ++i)
+      task(i, workspace);
   };
+  threads = std::clamp(threads, 1, std::max(1, tasks));
   if (threads == 1) {
-    work(0, m);
-    return result;
+    range(0, tasks);
+    return;
   }
   std::exception_ptr failure;
   std::mutex failure_mutex;
   {
     std::vector<std::jthread> pool;
     for (int i = 0; i < threads; ++i) {
-      const int first = m * i / threads, last = m * (i + 1) / threads;
+      const int first = tasks * i / threads, last = tasks * (i + 1) / threads;
       pool.emplace_back([&, first, last] {
         try {
-          work(first, last);
+          range(first, last);
         } catch (...) {
           std::lock_guard lock(failure_mutex);
           if (!failure) failure = std::current_exception();
@@ -79,7 +83,73 @@ StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options
     }
   }
   if (failure) std::rethrow_exception(failure);
+}
+
+void check_finite(const Eigen::MatrixXd& H, int k, const std::vector<double>& grid) {
+  if (!H.allFinite())
+    throw NumericalError("step " + std::to_string(k + 1) + " on [" + std::to_string(grid[k]) +
+                         ", " + std::to_string(grid[k + 1]) +
+                         "] s gave a non-finite transition matrix");
+}
+
+}  // namespace
+
+StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options) {
+  require_square(A);
+  StepFactors result;
+  result.rule = options.rule;
+  result.grid = step_grid(A, options.steps);
+  const int m = static_cast<int>(result.grid.size()) - 1;
+  result.factors.resize(m);
+  result.log_norms.resize(m);
+  const std::unique_ptr<Stepper> stepper = make_stepper(options.rule, A, options.rule_options);
+  stepper->prepare(result.grid);
+  run_tasks(m, thread_count(A, options.threads, m), [&](int k, StepWorkspace& workspace) {
+    result.log_norms[k] =
+        stepper->step(result.grid[k], result.grid[k + 1], result.factors[k], workspace);
+    check_finite(result.factors[k], k, result.grid);
+  });
   return result;
+}
+
+std::vector<Eigen::MatrixXd> grouped_step_factors(const PeriodicMatrix& A,
+                                                  const SteppingOptions& options,
+                                                  double condition_limit) {
+  require_square(A);
+  const std::vector<double> grid = step_grid(A, options.steps);
+  const int m = static_cast<int>(grid.size()) - 1;
+  const std::unique_ptr<Stepper> stepper = make_stepper(options.rule, A, options.rule_options);
+  stepper->prepare(grid);
+  const double budget = 0.5 * std::log(std::max(condition_limit, 1.0));
+  // Fixed blocks of steps (independent of the thread count); groups never cross a block edge.
+  constexpr int block = 64;
+  const int blocks = (m + block - 1) / block;
+  std::vector<std::vector<Eigen::MatrixXd>> per_block(blocks);
+  run_tasks(blocks, thread_count(A, options.threads, m), [&](int b, StepWorkspace& workspace) {
+    // The step rules use all of the workspace's scratch; H and the running product are local.
+    Eigen::MatrixXd H, next, product;
+    std::vector<Eigen::MatrixXd>& groups = per_block[b];
+    double used = 0.0;
+    for (int k = b * block; k < std::min(m, (b + 1) * block); ++k) {
+      const double cost = stepper->step(grid[k], grid[k + 1], H, workspace);
+      check_finite(H, k, grid);
+      if (product.size() != 0 && used + cost <= budget) {
+        next.noalias() = H * product;
+        product.swap(next);
+        used += cost;
+      } else {
+        if (product.size() != 0) groups.push_back(std::move(product));
+        product = H;
+        used = cost;
+      }
+    }
+    if (product.size() != 0) groups.push_back(std::move(product));
+  });
+  std::vector<Eigen::MatrixXd> groups;
+  for (auto& g : per_block)
+    for (auto& matrix : g)
+      groups.push_back(std::move(matrix));
+  return groups;
 }
 
 Eigen::MatrixXd monodromy(const StepFactors& factors) {

@@ -272,6 +272,7 @@ TEST(Exponents, StepCapGivesAWarning) {
 TEST(Exponents, ResultsDoNotDependOnTheThreadCount) {
   const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
   ExponentOptions one, two;
+  one.steps = two.steps = 512;  // enough work for two threads to be used
   one.threads = 1;
   two.threads = 2;
   const ExponentResult a = poincare_exponents(m.A, one), b = poincare_exponents(m.A, two);

@@ -139,9 +139,11 @@ TEST(ModelFile, ReadsMatrixMarketReferences) {
   EXPECT_EQ(m.A.harmonics()[0].cos(1, 0), 0.5);
 }
 
-TEST(ModelFile, ShippedVehicleModelIsTheGeneratorOutput) {
-  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
-  expect_same(m.A, floquet::examples::vehicle_periodic_matrix());
+TEST(ModelFile, ShippedVehicleModelsAreTheGeneratorOutput) {
+  expect_same(load_model(examples_dir() / "vehicle-12-state.yaml").A,
+              floquet::examples::vehicle_periodic_matrix());
+  expect_same(load_model(examples_dir() / "vehicle-12-state-rotating.yaml").A,
+              floquet::examples::rotating_vehicle_periodic_matrix());
 }
 
 TEST(ModelFile, EveryBadModelGivesItsOwnMessage) {

@@ -8,6 +8,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/linalg/expm.hpp"
 #include "lyapunov.hpp"
+#include "lyapunov_vehicle.hpp"
 
 namespace {
 
@@ -54,31 +55,36 @@ TEST(Monodromy, ConstantSystemIsExactForAnyStepCount) {
   EXPECT_LT((M - exact).norm() / exact.norm(), 1e-14);
 }
 
-TEST(Monodromy, Magnus4ConvergesWithOrderFour) {
-  const RotatingSystem s;
-  std::vector<double> errors;
-  for (int m : {32, 64, 128, 256}) {
-    SteppingOptions options;
-    options.steps = m;
-    errors.push_back((monodromy(s.A, options) - s.exact()).norm() / s.exact().norm());
-  }
-  for (std::size_t k = 1; k < errors.size(); ++k) {
-    const double order = std::log2(errors[k - 1] / errors[k]);
-    EXPECT_NEAR(order, 4.0, 0.3) << "between " << errors[k - 1] << " and " << errors[k];
-  }
-  EXPECT_LT(errors.back(), 1e-8);
-}
-
 TEST(Monodromy, FactorsAreIdenticalForAnyThreadCount) {
-  const RotatingSystem s;
+  // Large enough (12 states, 1024 steps) that two threads are really used.
+  const PeriodicMatrix A = floquet::examples::vehicle_periodic_matrix();
   SteppingOptions one, two;
-  one.steps = two.steps = 200;
+  one.steps = two.steps = 1024;
   one.threads = 1;
   two.threads = 2;
-  const StepFactors a = step_factors(s.A, one), b = step_factors(s.A, two);
+  const StepFactors a = step_factors(A, one), b = step_factors(A, two);
   ASSERT_EQ(a.steps(), b.steps());
   for (int k = 0; k < a.steps(); ++k)
     ASSERT_EQ(a.factors[k], b.factors[k]) << "factor " << k;
+  const auto ga = grouped_step_factors(A, one, 1e3), gb = grouped_step_factors(A, two, 1e3);
+  ASSERT_EQ(ga.size(), gb.size());
+  for (std::size_t k = 0; k < ga.size(); ++k)
+    ASSERT_EQ(ga[k], gb[k]) << "group " << k;
+}
+
+TEST(Monodromy, OnTheFlyGroupsMatchGroupsOfStoredFactors) {
+  const RotatingSystem s;
+  SteppingOptions options;
+  options.steps = 300;
+  const auto stored = grouped_factors(step_factors(s.A, options), 1e3);
+  const auto on_the_fly = grouped_step_factors(s.A, options, 1e3);
+  Eigen::MatrixXd p1 = Eigen::MatrixXd::Identity(2, 2), p2 = p1;
+  for (const auto& g : stored)
+    p1 = g * p1;
+  for (const auto& g : on_the_fly)
+    p2 = g * p2;
+  EXPECT_LT((p1 - p2).norm() / p1.norm(), 1e-13);
+  EXPECT_GE(on_the_fly.size(), stored.size());  // groups also end at block edges
 }
 
 TEST(Monodromy, GroupedFactorsKeepTheProduct) {

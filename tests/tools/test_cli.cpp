@@ -87,7 +87,7 @@ TEST(Cli, JsonHasTheDocumentedKeys) {
       floquet_cli({"exponents", (examples_dir() / "markus-yamabe.yaml").string(), "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* key : {"\"model\": \"markus-yamabe\"", "\"n\": 2", "\"period\": ",
-                          "\"method\": \"magnus4\"", "\"steps\": ", "\"error_estimate\": ",
+                          "\"method\": \"magnus6\"", "\"steps\": ", "\"error_estimate\": ",
                           "\"multipliers\": ", "\"exponents\": ", "\"stability\": \"unstable\"",
                           "\"liouville\": ", "\"sum_exponents\": ", "\"mean_trace\": "})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
@@ -162,6 +162,22 @@ TEST(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << "args: " << ::testing::PrintToString(args) << "\n" << r.err;
     EXPECT_FALSE(r.err.empty());
   }
+}
+
+TEST(Cli, EveryMethodRunsFromTheCommandLine) {
+  const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
+  for (const char* method : {"pim", "pim-richardson", "midpoint", "magnus4", "magnus6", "npass"}) {
+    const CliRun r =
+        floquet_cli({"exponents", model, "--method", method, "--steps", "64", "--json"});
+    EXPECT_EQ(r.exit_code, 0) << method << ": " << r.err;
+    EXPECT_NE(r.out.find(std::string("\"method\": \"") + method + "\""), std::string::npos)
+        << r.out;
+  }
+  // pim needs a harmonic series: piecewise-constant samples are rejected with exit code 2.
+  const CliRun r =
+      floquet_cli({"exponents", (examples_dir() / "meissner.yaml").string(), "--method", "pim"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("pim needs A as a harmonic series"), std::string::npos) << r.err;
 }
 
 TEST(Cli, HelpExitsZero) {

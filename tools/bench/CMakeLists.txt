@@ -1,1 +1,7 @@
-# Benchmarks arrive with the step-rule issue.
+# Benchmarks: run by hand (not by CTest), see the README's "Benchmark" section.
+add_executable(bench_monodromy bench_monodromy.cpp)
+target_include_directories(bench_monodromy PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
+target_link_libraries(bench_monodromy PRIVATE floquet::periodic floquet_warnings)
+target_compile_definitions(bench_monodromy PRIVATE
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_SCIPY_BASELINE="${CMAKE_CURRENT_SOURCE_DIR}/scipy_npass.py")

@@ -18,7 +18,7 @@ struct ExponentsArguments {
   int steps = 0;
   double tolerance = 1e-10;
   int max_steps = 1 << 16;
-  std::string method = "magnus4";
+  std::string method = "magnus6";
   bool json = false;
 };
 
@@ -124,7 +124,9 @@ Action add_exponents_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--max-steps", args->max_steps, "cap of the automatic step count")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--method", args->method, "step rule: magnus4");
+  sub->add_option("--method", args->method,
+                  "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
+                  "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
 
   return [args]() {

@@ -6,6 +6,11 @@
 
 namespace floquet::cli {
 
+void JsonWriter::newline() {
+  out_ += '\n';
+  out_.append(static_cast<std::size_t>(2 * depth()), ' ');
+}
+
 void JsonWriter::separate() {
   if (after_key_) {
     after_key_ = false;
@@ -14,7 +19,7 @@ void JsonWriter::separate() {
   if (!first_.empty()) {
     if (!first_.back()) out_ += ",";
     first_.back() = false;
-    out_ += "\n" + std::string(2 * depth(), ' ');
+    newline();
   }
 }
 
@@ -28,7 +33,7 @@ JsonWriter& JsonWriter::begin_object() {
 JsonWriter& JsonWriter::end_object() {
   const bool empty = first_.back();
   first_.pop_back();
-  if (!empty) out_ += "\n" + std::string(2 * depth(), ' ');
+  if (!empty) newline();
   out_ += "}";
   return *this;
 }
@@ -43,7 +48,7 @@ JsonWriter& JsonWriter::begin_array() {
 JsonWriter& JsonWriter::end_array() {
   const bool empty = first_.back();
   first_.pop_back();
-  if (!empty) out_ += "\n" + std::string(2 * depth(), ' ');
+  if (!empty) newline();
   out_ += "]";
   return *this;
 }

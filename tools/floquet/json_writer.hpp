@@ -26,6 +26,7 @@ class JsonWriter {
 
  private:
   void separate();
+  void newline();
   void string_literal(const std::string& s);
   std::string out_;
   std::vector<bool> first_;  // per open container: no element written yet

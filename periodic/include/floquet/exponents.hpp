@@ -17,10 +17,12 @@ enum class Stability { stable, marginal, unstable };
 std::string to_string(Stability stability);
 
 struct ExponentOptions {
-  StepRule rule = StepRule::magnus4;
-  // Steps over one period. 0: automatic — start from a count estimated from ‖A‖ and the highest
-  // harmonic and double until error_estimate ≤ tolerance (or max_steps is reached: then a warning
-  // and converged = false).
+  // The default is the 6th-order Magnus rule: at the default tolerance it needs several times fewer
+  // steps than magnus4 for about 1.3 times the work per step (see the README's benchmark).
+  StepRule rule = StepRule::magnus6;
+  // Steps over one period. 0: automatic — start from a count that keeps h·sup‖A‖₂ ≤ 2.5 and
+  // resolves the highest harmonic, and double until error_estimate ≤ tolerance (or max_steps is
+  // reached: then a warning and converged = false).
   int steps = 0;
   double tolerance = 1e-10;  // relative, see ExponentResult::error_estimate
   int max_steps = 1 << 16;
@@ -30,13 +32,14 @@ struct ExponentOptions {
   // An exponent whose real part is within max(marginal_tolerance·scale, 10·absolute error
   // estimate) of zero is "marginal" (scale as in error_estimate).
   double marginal_tolerance = 1e-9;
-  int threads = 0;  // as SteppingOptions::threads
+  int threads = 0;               // as SteppingOptions::threads
+  StepRuleOptions rule_options;  // tolerances of the npass rule
 };
 
 struct ExponentResult {
   double period = 0.0;  // P (s)
   Eigen::Index dimension = 0;
-  StepRule rule = StepRule::magnus4;
+  StepRule rule = StepRule::magnus6;
   // Sorted by decreasing real part of the exponent (complex pairs: positive imaginary part first).
   Eigen::VectorXcd multipliers;      // Θ_i; may underflow to 0 for extremely fast-decaying modes
   Eigen::VectorXcd log_multipliers;  // ln Θ_i (principal, imaginary part in (−π, π]); never
@@ -52,7 +55,7 @@ struct ExponentResult {
   int steps = 0;                // steps of the returned result
   int factors_used = 0;         // matrices handed to the periodic Schur form after grouping
   double error_estimate = 0.0;  // max_i |ω_i(m) − ω_i(2m)| / scale, scale = max(max_i |ω_i|, 1/P)
-  double absolute_error_estimate = 0.0;  // the same without the division (1/s)
+  double absolute_error_estimate = 0.0;  // the same without the division by scale (1/s)
   bool converged = true;                 // error_estimate ≤ tolerance
   std::vector<std::string> warnings;
 };

@@ -12,15 +12,17 @@
 namespace floquet {
 
 struct SteppingOptions {
-  StepRule rule = StepRule::magnus4;
+  StepRule rule = StepRule::magnus6;
   int steps = 256;  // requested steps over one period (≥ 1); each segment between breakpoints
                     // gets its share, at least one step
-  int threads = 0;  // 0: all cores for harmonic/sampled A, 1 for a callable (may not be
-                    // thread-safe). Results are bit-identical for every thread count.
+  int threads = 0;  // at most this many threads; 0: all cores for harmonic/sampled A, 1 for a
+                    // callable (it may not be thread-safe). Small problems (m·n³ < 2·10⁵ per
+                    // thread) use fewer. Results are bit-identical for every thread count.
+  StepRuleOptions rule_options;  // tolerances of the npass rule
 };
 
 struct StepFactors {
-  StepRule rule = StepRule::magnus4;
+  StepRule rule = StepRule::magnus6;
   std::vector<double> grid;              // t_0 = 0 < t_1 < … < t_m = P (s)
   std::vector<Eigen::MatrixXd> factors;  // factors[k] = H_{k+1} ≈ Φ(t_{k+1}, t_k)
   std::vector<double> log_norms;         // ‖log H_k‖₁ per factor (see StepTransition)
@@ -44,5 +46,12 @@ Eigen::MatrixXd monodromy(const PeriodicMatrix& A, const SteppingOptions& option
 // product equal those of the full product; the periodic Schur form of the groups keeps the
 // accuracy of the individual factors while handling far fewer matrices.
 std::vector<Eigen::MatrixXd> grouped_factors(const StepFactors& factors, double condition_limit);
+
+// The same groups computed on the fly without keeping every factor (the path of
+// poincare_exponents): steps are taken in fixed blocks of 64, and groups do not cross block
+// edges, so the result is identical for every thread count.
+std::vector<Eigen::MatrixXd> grouped_step_factors(const PeriodicMatrix& A,
+                                                  const SteppingOptions& options,
+                                                  double condition_limit);
 
 }  // namespace floquet

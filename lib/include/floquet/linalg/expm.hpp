@@ -7,9 +7,24 @@
 
 namespace floquet::linalg {
 
-// exp(A) by scaling and squaring with a Padé approximant of degree chosen from ‖A‖₁ (Higham 2005,
-// as implemented by Eigen). Accurate to a few ulps of ‖exp(A)‖ for well-behaved A.
+// exp(A) by scaling and squaring with a Padé approximant of degree 3, 5, 7, 9 or 13 chosen from
+// ‖A‖₁ (Higham 2005, the algorithm Eigen's MatrixExponential also implements). Accurate to a few
+// ulps of ‖exp(A)‖ for well-behaved A.
 Eigen::MatrixXd expm(const Eigen::MatrixXd& A);
+
+// Scratch storage for expm_into(); reusing one across calls of the same size allocates nothing.
+struct ExpmWorkspace {
+  Eigen::MatrixXd A2, A4, A6, U, V, T;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
+struct ExpmInfo {
+  int pade_degree = 0;  // 3, 5, 7, 9 or 13
+  int squarings = 0;    // s in exp(A) = (r(A / 2^s))^(2^s)
+};
+
+// The same algorithm as expm(), writing into `result` (A and result must not alias).
+ExpmInfo expm_into(const Eigen::MatrixXd& A, Eigen::MatrixXd& result, ExpmWorkspace& workspace);
 
 struct PrecisionExpOptions {
   // Number of halvings N (τ is split into 2^N sub-steps). 0 chooses N from ‖Aτ‖₁ so that the

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace {
 
@@ -47,6 +49,44 @@ TEST(Expm, NilpotentJordanBlockIsFiniteSeries) {
   Eigen::MatrixXd exact = Eigen::MatrixXd::Identity(3, 3) + N;
   exact(0, 2) = 0.5;
   EXPECT_LT(relative_error(expm(N), exact), 1e-15);
+}
+
+TEST(Expm, EveryPadeDegreeAgreesWithAnIndependentImplementation) {
+  // Norms that select degrees 3, 5, 7, 9 and 13 (with and without scaling); Eigen's
+  // MatrixFunctions module is the independent reference.
+  std::mt19937 rng(2024);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  floquet::linalg::ExpmWorkspace workspace;
+  Eigen::MatrixXd result;
+  const std::vector<std::pair<double, int>> cases{{0.01, 3}, {0.2, 5},  {0.9, 7},
+                                                  {2.0, 9},  {5.0, 13}, {40.0, 13}};
+  for (const auto& [norm, degree] : cases) {
+    Eigen::MatrixXd A(7, 7);
+    for (Eigen::Index k = 0; k < A.size(); ++k)
+      A.data()[k] = normal(rng);
+    A *= norm / A.cwiseAbs().colwise().sum().maxCoeff();
+    const auto info = floquet::linalg::expm_into(A, result, workspace);
+    EXPECT_EQ(info.pade_degree, degree) << "norm " << norm;
+    EXPECT_EQ(info.squarings > 0, norm > 5.371920351148152) << "norm " << norm;
+    const Eigen::MatrixXd reference = A.exp();
+    EXPECT_LT(relative_error(result, reference), 1e-13) << "norm " << norm;
+  }
+}
+
+TEST(Expm, WorkspaceCanBeReusedAcrossSizes) {
+  floquet::linalg::ExpmWorkspace workspace;
+  Eigen::MatrixXd result;
+  Eigen::MatrixXd A(2, 2);
+  A << -0.3, 2.0, -2.0, -0.3;
+  floquet::linalg::expm_into(A, result, workspace);
+  EXPECT_LT(relative_error(result, rotation_exponential(-0.3, 2.0, 1.0)), 1e-14);
+  const Eigen::MatrixXd V = nonnormal_test_matrix();
+  const Eigen::Vector3d lambda(-2.0, 0.5, 1.5);
+  floquet::linalg::expm_into(V * lambda.asDiagonal() * V.inverse(), result, workspace);
+  EXPECT_LT(relative_error(result, V * lambda.array().exp().matrix().asDiagonal() * V.inverse()),
+            1e-13);
+  floquet::linalg::expm_into(A, result, workspace);
+  EXPECT_LT(relative_error(result, rotation_exponential(-0.3, 2.0, 1.0)), 1e-14);
 }
 
 TEST(Expm, RejectsNonSquare) {

@@ -269,8 +269,8 @@ void bench(const Case& c, bool quick) {
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
   std::printf(
-      "# floquet monodromy benchmark\n\nmachine: %s; both floquet and the scipy baseline run in "
-      "this same process run.\n",
+      "# floquet monodromy benchmark\n\nmachine: %s; floquet and the scipy baseline (a child "
+      "process) are timed in this same benchmark run.\n",
       machine().c_str());
   std::vector<Case> cases;
   const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::examples::vehicle_lti_matrix());

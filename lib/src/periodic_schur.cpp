@@ -197,6 +197,10 @@ PeriodicSchurResult periodic_schur(const std::vector<Eigen::MatrixXd>& factors,
     i += 2;
   }
 
+  // The argument is in (−π, π]: a negative real eigenvalue whose imaginary part is −0.0 gets π.
+  for (LogEigenvalue& e : result.eigenvalues)
+    if (e.argument <= -pi) e.argument = pi;
+
   if (options.compute_schur_factors) {
     result.T.resize(P);
     result.Z.resize(P);

@@ -47,8 +47,9 @@ int thread_count(const PeriodicMatrix& A, int requested, int m) {
   if (affordable == 1) return 1;
   int threads = requested;
   if (threads <= 0)
-    threads = A.form() == PeriodicMatrix::Form::callable ? 1
-                                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = A.form() == PeriodicMatrix::Form::callable
+                  ? 1
+                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::clamp(threads, 1, affordable);
 }
 

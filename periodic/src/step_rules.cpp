@@ -32,28 +32,50 @@ void add_commutator(Eigen::MatrixXd& target, double scale, const Eigen::MatrixXd
   target.noalias() -= scale * (Y * X);
 }
 
-class MidpointStepper final : public Stepper {
+// target = scale · (X Y − Y X)
+void set_commutator(Eigen::MatrixXd& target, double scale, const Eigen::MatrixXd& X,
+                    const Eigen::MatrixXd& Y) {
+  target.noalias() = scale * (X * Y);
+  target.noalias() -= scale * (Y * X);
+}
+
+// The rules whose step is exp(Ω) for an exponent Ω built from evaluations of A(t).
+class ExponentialStepper : public Stepper {
  public:
-  explicit MidpointStepper(const PeriodicMatrix& A) : A_(A) {}
+  explicit ExponentialStepper(const PeriodicMatrix& A) : A_(A) {}
   using Stepper::step;
-  double step(double t0, double t1, Eigen::MatrixXd& transition, StepWorkspace& w) const override {
+  double step(double t0, double t1, Eigen::MatrixXd& transition, StepWorkspace& w) const final {
+    return exponential_of(exponent(t0, t1, w), t0, t1, transition, w);
+  }
+
+ protected:
+  // Ω for the step [t0, t1], in one of the workspace's scratch matrices.
+  virtual const Eigen::MatrixXd& exponent(double t0, double t1, StepWorkspace& w) const = 0;
+  const PeriodicMatrix& A_;
+};
+
+// Ω = h A(t0 + h/2).
+class MidpointStepper final : public ExponentialStepper {
+ public:
+  using ExponentialStepper::ExponentialStepper;
+
+ protected:
+  const Eigen::MatrixXd& exponent(double t0, double t1, StepWorkspace& w) const override {
     const double h = t1 - t0;
     Eigen::MatrixXd& omega = w.scratch[0];
     A_.evaluate(t0 + 0.5 * h, omega);
     omega *= h;
-    return exponential_of(omega, t0, t1, transition, w);
+    return omega;
   }
-
- private:
-  const PeriodicMatrix& A_;
 };
 
 // Ω4 = (h/2)(A1 + A2) + (√3/12) h² [A2, A1] at the Gauss nodes c = 1/2 ∓ √3/6.
-class Magnus4Stepper final : public Stepper {
+class Magnus4Stepper final : public ExponentialStepper {
  public:
-  explicit Magnus4Stepper(const PeriodicMatrix& A) : A_(A) {}
-  using Stepper::step;
-  double step(double t0, double t1, Eigen::MatrixXd& transition, StepWorkspace& w) const override {
+  using ExponentialStepper::ExponentialStepper;
+
+ protected:
+  const Eigen::MatrixXd& exponent(double t0, double t1, StepWorkspace& w) const override {
     const double h = t1 - t0;
     const double offset = std::sqrt(3.0) / 6.0;
     Eigen::MatrixXd &A1 = w.scratch[0], &A2 = w.scratch[1], &omega = w.scratch[2];
@@ -61,22 +83,20 @@ class Magnus4Stepper final : public Stepper {
     A_.evaluate(t0 + (0.5 + offset) * h, A2);
     omega = (0.5 * h) * (A1 + A2);
     add_commutator(omega, std::sqrt(3.0) / 12.0 * h * h, A2, A1);
-    return exponential_of(omega, t0, t1, transition, w);
+    return omega;
   }
-
- private:
-  const PeriodicMatrix& A_;
 };
 
 // Sixth-order Magnus with three Gauss nodes (Blanes, Casas & Ros 2000; Blanes et al., Phys. Rep.
 // 470, 2009): α1 = h A2, α2 = (√15 h/3)(A3 − A1), α3 = (10h/3)(A3 − 2A2 + A1),
 // C1 = [α1, α2], C2 = −(1/60)[α1, 2α3 + C1],
 // Ω6 = α1 + α3/12 + (1/240)[−20α1 − α3 + C1, α2 + C2]. Three commutators (6 products).
-class Magnus6Stepper final : public Stepper {
+class Magnus6Stepper final : public ExponentialStepper {
  public:
-  explicit Magnus6Stepper(const PeriodicMatrix& A) : A_(A) {}
-  using Stepper::step;
-  double step(double t0, double t1, Eigen::MatrixXd& transition, StepWorkspace& w) const override {
+  using ExponentialStepper::ExponentialStepper;
+
+ protected:
+  const Eigen::MatrixXd& exponent(double t0, double t1, StepWorkspace& w) const override {
     const double h = t1 - t0;
     const double offset = std::sqrt(15.0) / 10.0;
     Eigen::MatrixXd &A1 = w.scratch[0], &A2 = w.scratch[1], &A3 = w.scratch[2];
@@ -89,20 +109,15 @@ class Magnus6Stepper final : public Stepper {
     a1 = h * A2;
     a2 = (std::sqrt(15.0) * h / 3.0) * (A3 - A1);
     a3 = (10.0 * h / 3.0) * (A3 - 2.0 * A2 + A1);
-    C1.noalias() = a1 * a2;
-    C1.noalias() -= a2 * a1;
+    set_commutator(C1, 1.0, a1, a2);
     X = 2.0 * a3 + C1;
-    C2.noalias() = (-1.0 / 60.0) * (a1 * X);
-    C2.noalias() += (1.0 / 60.0) * (X * a1);
+    set_commutator(C2, -1.0 / 60.0, a1, X);
     left = -20.0 * a1 - a3 + C1;
     right = a2 + C2;
     omega = a1 + a3 / 12.0;
     add_commutator(omega, 1.0 / 240.0, left, right);
-    return exponential_of(omega, t0, t1, transition, w);
+    return omega;
   }
-
- private:
-  const PeriodicMatrix& A_;
 };
 
 }  // namespace

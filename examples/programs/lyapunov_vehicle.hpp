@@ -104,6 +104,26 @@ inline Eigen::MatrixXd vehicle_shear_generator() {
   return R.leftCols(3) * S * R.middleCols(3, 3).transpose();
 }
 
+// The LTI input matrix: six generalized forces (surge, sway, heave, roll, pitch and yaw) acting on
+// the velocities through an inverse mass matrix of moderate coupling.
+inline Eigen::MatrixXd vehicle_lti_input_matrix() {
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(12, 6);
+  const double inverse_mass[6] = {0.5, 0.4, 0.45, 2.0, 1.5, 1.2};
+  for (int i = 0; i < 6; ++i)
+    B(i, i) = inverse_mass[i];
+  B(0, 4) = 0.05, B(4, 0) = 0.05;    // surge–pitch coupling
+  B(1, 3) = -0.08, B(3, 1) = -0.08;  // sway–roll coupling
+  return B;
+}
+
+// B(t) = Q(t) B_lti = B_lti + ε sin(Ωt) N B_lti for the shear transformation.
+inline PeriodicMatrix vehicle_input_matrix() {
+  const Eigen::MatrixXd B = vehicle_lti_input_matrix();
+  return PeriodicMatrix::harmonic(
+      vehicle_period, B,
+      {{1, Eigen::MatrixXd::Zero(12, 6), vehicle_shear_amplitude * vehicle_shear_generator() * B}});
+}
+
 inline PeriodicMatrix vehicle_periodic_matrix() {
   const double omega = 2.0 * std::numbers::pi / vehicle_period;
   const double eps = vehicle_shear_amplitude;

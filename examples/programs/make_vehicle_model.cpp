@@ -22,7 +22,11 @@ int main(int argc, char** argv) {
     model.name =
         "vehicle-12-state (shear Lyapunov transform of an LTI model; exponents = eig(A_lti))";
     model.A = floquet::examples::vehicle_periodic_matrix();
+    model.B = floquet::examples::vehicle_input_matrix();
+    model.inputs = {"X_force", "Y_force", "Z_force", "K_moment", "M_moment", "N_moment"};
     floquet::save_model(model, folder / "vehicle-12-state.yaml");
+    model.B.reset();
+    model.inputs.clear();
     model.name =
         "vehicle-12-state-rotating (rotating-frame Lyapunov transform; exponents = eig(A_lti))";
     model.A = floquet::examples::rotating_vehicle_periodic_matrix();

@@ -257,6 +257,33 @@ TEST(Exponents, ErrorEstimateTracksTheActualError) {
   }
 }
 
+TEST(Exponents, AutomaticEstimateIsHonestOnModelsWithKnownExponents) {
+  // The reported estimate must not understate the actual error (beyond a small factor), and the
+  // actual error must meet the tolerance.
+  const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::examples::vehicle_lti_matrix());
+  Eigen::VectorXcd markus(2);
+  markus << 0.5, -1.0;
+  Eigen::VectorXcd colaneri(2);
+  colaneri << 0.0, -24.0;
+  const std::vector<std::pair<std::string, Eigen::VectorXcd>> cases{
+      {"vehicle-12-state.yaml", lti},
+      {"vehicle-12-state-rotating.yaml", lti},
+      {"markus-yamabe.yaml", markus},
+      {"colaneri-stiff.yaml", colaneri}};
+  for (const auto& [file, exact] : cases) {
+    SCOPED_TRACE(file);
+    const Model m = load_model(examples_dir() / file);
+    for (StepRule rule : {StepRule::magnus4, StepRule::magnus6}) {
+      ExponentOptions options;
+      options.rule = rule;
+      const ExponentResult r = poincare_exponents(m.A, options);
+      const double actual = relative_exponent_error(r.exponents, exact, m.period);
+      EXPECT_LE(actual, options.tolerance) << to_string(rule);
+      EXPECT_LE(actual, 3.0 * r.error_estimate + 1e-14) << to_string(rule);
+    }
+  }
+}
+
 TEST(Exponents, StepCapGivesAWarning) {
   const Model m = load_model(examples_dir() / "colaneri-stiff.yaml");
   ExponentOptions options;

@@ -9,6 +9,7 @@ add_library(floquet_periodic
   src/npass_rule.cpp
   src/monodromy.cpp
   src/exponents.cpp
+  src/floquet_factors.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -30,7 +30,9 @@ class NpassStepper final : public Stepper {
     const double h = t1 - t0;
     Eigen::MatrixXd At;
     auto rhs = [&](const State& x, State& dxdt, double t) {
-      A_.evaluate(t, At);
+      // Stages at the step's end see A from the left: a step ends at a breakpoint, where a
+      // right-continuous piecewise-constant A already takes the next segment's value.
+      A_.evaluate(t < t1 ? t : std::nextafter(t1, t0), At);
       Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
       Eigen::Map<Eigen::VectorXd> dv(dxdt.data(), n);
       dv.noalias() = At * xv;

@@ -74,6 +74,19 @@ TEST(StepRules, NpassIsAccurateToItsTolerance) {
   EXPECT_LT(s.monodromy_error(StepRule::npass, 8), 1e-11);
 }
 
+TEST(StepRules, NpassRespectsPiecewiseConstantSegments) {
+  // Its last Runge–Kutta stage sits on the breakpoint, where A already has the next value; the
+  // rule must see A from the left there (a regression: Meissner multipliers were off in the
+  // third digit).
+  const Model m = load_model(examples_dir() / "meissner.yaml");
+  SteppingOptions npass, exact;
+  npass.rule = StepRule::npass;
+  npass.steps = exact.steps = 2;
+  const Eigen::MatrixXd reference = linalg::expm(m.A.samples()[1] * (m.period / 2)) *
+                                    linalg::expm(m.A.samples()[0] * (m.period / 2));
+  EXPECT_LT((monodromy(m.A, npass) - reference).norm() / reference.norm(), 1e-11);
+}
+
 TEST(StepRules, NamesRoundTrip) {
   for (StepRule rule : all_step_rules())
     EXPECT_EQ(parse_step_rule(to_string(rule)), rule);

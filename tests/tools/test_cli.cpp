@@ -180,6 +180,42 @@ TEST(Cli, EveryMethodRunsFromTheCommandLine) {
   EXPECT_NE(r.err.find("pim needs A as a harmonic series"), std::string::npos) << r.err;
 }
 
+TEST(Cli, FactorsWritesTheDocumentedKeys) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "factors.json").string();
+  const CliRun r = floquet_cli({"factors", (examples_dir() / "mathieu-unstable.yaml").string(),
+                                "--out", out, "--grid", "8", "--harmonics", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = slurp(out);
+  for (const char* key :
+       {"\"J\": ", "\"F0\": ", "\"grid\": ", "\"t\": ", "\"F\": ", "\"Finv_harmonics\": ",
+        "\"periodicity\": \"antiperiodic\"", "\"exponents\": ", "\"residual\": "})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  // Eight grid matrices of two rows each follow "F".
+  const std::string grid = json.substr(json.find("\"F\": "));
+  EXPECT_NE(grid.find("\"Finv_harmonics\""), std::string::npos);
+  EXPECT_EQ(std::filesystem::directory_iterator(folder.path())->path().filename(), "factors.json");
+}
+
+TEST(Cli, FactorsBadInputLeavesNoFile) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "factors.json").string();
+  const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
+  const std::vector<std::vector<std::string>> cases{
+      {"factors", model},                                     // no --out
+      {"factors", model, "--out", out, "--grid", "0"},        // grid must be positive
+      {"factors", model, "--out", out, "--harmonics", "-1"},  // negative order
+      {"factors", (bad_models_dir() / "nan-entry.yaml").string(), "--out", out},  // bad model
+      {"factors", (examples_dir() / "meissner.yaml").string(), "--out", out, "--method", "pim"},
+      {"factors", model, "--out", (folder.path() / "missing" / "f.json").string()}};
+  for (const auto& args : cases) {
+    const CliRun r = floquet_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << ::testing::PrintToString(args) << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err) >= 1, true);
+    EXPECT_TRUE(std::filesystem::is_empty(folder.path())) << ::testing::PrintToString(args);
+  }
+}
+
 TEST(Cli, HelpExitsZero) {
   const CliRun r = floquet_cli({"exponents", "--help"});
   EXPECT_EQ(r.exit_code, 0);

@@ -13,4 +13,8 @@ using Action = std::function<int()>;
 // `floquet exponents MODEL [--steps N] [--tol T] [--method M] [--max-steps N] [--json]`
 Action add_exponents_command(CLI::App& app);
 
+// `floquet factors MODEL --out FILE.json [--grid N] [--harmonics K] [--steps N] [--tol T] [--method
+// M]`
+Action add_factors_command(CLI::App& app);
+
 }  // namespace floquet::cli

@@ -111,6 +111,19 @@ void JsonWriter::string_literal(const std::string& s) {
   out_ += '"';
 }
 
+JsonWriter& JsonWriter::inline_array(const double* values, std::size_t count) {
+  separate();
+  out_ += '[';
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) out_ += ", ";
+    JsonWriter number;
+    number.value(values[i]);
+    out_ += number.str();
+  }
+  out_ += ']';
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(std::complex<double> z) {
   separate();
   // Inline pair: [re, im].

@@ -22,6 +22,8 @@ class JsonWriter {
   JsonWriter& value(const std::string& s);
   JsonWriter& value(const char* s) { return value(std::string(s)); }
   JsonWriter& value(std::complex<double> z);  // [re, im]
+  // A list of numbers on one line: [a, b, c].
+  JsonWriter& inline_array(const double* values, std::size_t count);
   const std::string& str() const { return out_; }
 
  private:

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"floquet: Floquet analysis and control of linear time-periodic systems"};
   app.require_subcommand(1);
   const floquet::cli::Action exponents = floquet::cli::add_exponents_command(app);
+  const floquet::cli::Action factors = floquet::cli::add_factors_command(app);
 
   try {
     app.parse(argc, argv);
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
 
   try {
     if (app.got_subcommand("exponents")) return exponents();
+    if (app.got_subcommand("factors")) return factors();
     std::cerr << "floquet: error: no command given (try --help)\n";
     return 2;
   } catch (const floquet::InputError& e) {

@@ -1,0 +1,206 @@
+#include "floquet/floquet_factors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "floquet/errors.hpp"
+#include "floquet/exponents.hpp"
+#include "floquet/linalg/expm.hpp"
+#include "floquet/model_file.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace floquet;
+using floquet::testing::examples_dir;
+constexpr double pi = std::numbers::pi;
+
+// Φ(t, 0) independent of the factors: for piecewise-constant A the exact product of segment
+// exponentials, otherwise the adaptive RKF 7(8) integrator at tight tolerance.
+Eigen::MatrixXd reference_transition(const PeriodicMatrix& A, double t) {
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(A.rows(), A.cols());
+  if (A.form() == PeriodicMatrix::Form::sampled &&
+      A.interpolation() == Interpolation::piecewise_constant) {
+    const std::size_t N = A.samples().size();
+    const double width = A.period() / static_cast<double>(N);
+    for (std::size_t j = 0; j * width < t; ++j) {
+      const double length = std::min(width, t - j * width);
+      phi = linalg::expm(A.samples()[j % N] * length) * phi;
+    }
+    return phi;
+  }
+  StepRuleOptions tight;
+  tight.relative_tolerance = 1e-13;
+  tight.absolute_tolerance = 1e-15;
+  const auto stepper = make_stepper(StepRule::npass, A, tight);
+  for (double start = 0.0; start < t; start += A.period())
+    phi = stepper->step(start, std::min(t, start + A.period())).transition * phi;
+  return phi;
+}
+
+// max over t in [0, 2P) of ‖Φ(t,0) − F(t) e^{Jt} F(0)⁻¹‖ / ‖Φ(t,0)‖.
+double factorization_error(const PeriodicMatrix& A, const FloquetFactors& f) {
+  double worst = 0.0;
+  const Eigen::MatrixXd F0_inverse = f.F0().inverse();
+  for (int i = 0; i < 14; ++i) {
+    const double t = A.period() * (0.0731 + 0.1427 * i);  // irregular points in [0, 2P)
+    const Eigen::MatrixXd phi = reference_transition(A, t);
+    const Eigen::MatrixXd factored = f.F(t) * linalg::expm(f.J() * t) * F0_inverse;
+    worst = std::max(worst, (phi - factored).norm() / phi.norm());
+  }
+  return worst;
+}
+
+// Largest distance of an exponent of a from the nearest of b, imaginary parts modulo Ω,
+// relative to max(max|b|, 1/P).
+double exponent_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double P) {
+  double worst = 0.0, scale = 1.0 / P;
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+    scale = std::max(scale, std::abs(b[i]));
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    double best = INFINITY;
+    for (Eigen::Index j = 0; j < b.size(); ++j)
+      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
+                                       std::remainder(a[i].imag() - b[j].imag(), 2 * pi / P)));
+    worst = std::max(worst, best);
+  }
+  return worst / scale;
+}
+
+void expect_valid_factors(const PeriodicMatrix& A, FactorPeriodicity expected) {
+  const FloquetFactors f(A);
+  EXPECT_EQ(f.periodicity(), expected);
+  EXPECT_LT(factorization_error(A, f), 1e-10);
+  EXPECT_LT(f.closure_residual(), 1e-10);
+  // F(P) = F(0) D and, for the non-periodic kinds, F(2P) = F(0).
+  const Eigen::MatrixXd D = f.signature().asDiagonal();
+  EXPECT_LT((f.F(A.period()) - f.F0() * D).norm() / f.F0().norm(), 1e-10);
+  EXPECT_LT((f.F(2.0 * A.period()) - f.F0()).norm() / f.F0().norm(), 1e-10);
+  // The exponents of J are the Poincaré exponents.
+  EXPECT_LT(exponent_gap(f.exponents(), poincare_exponents(A).exponents, A.period()), 1e-10);
+  EXPECT_FALSE(f.used_logarithm_fallback());
+}
+
+TEST(FloquetFactors, FactorizeTheExampleModels) {
+  const std::vector<std::pair<const char*, FactorPeriodicity>> cases{
+      {"damped-mathieu.yaml", FactorPeriodicity::periodic},
+      {"markus-yamabe.yaml", FactorPeriodicity::periodic},
+      {"mathieu-stable.yaml", FactorPeriodicity::periodic},
+      {"mathieu-unstable.yaml", FactorPeriodicity::antiperiodic},
+      {"meissner.yaml", FactorPeriodicity::antiperiodic},
+      {"vehicle-12-state.yaml", FactorPeriodicity::periodic}};
+  for (const auto& [file, periodicity] : cases) {
+    SCOPED_TRACE(file);
+    expect_valid_factors(load_model(examples_dir() / file).A, periodicity);
+  }
+}
+
+TEST(FloquetFactors, ZhouHagiwaraNegativeMultipliersGiveRealAntiperiodicFactors) {
+  // A(t) = [[−1 − sin²2t, 2 − 0.5 sin 4t], [−2 − 0.5 sin 4t, −1 − cos²2t]], P = π/2:
+  // multipliers −e^{−π/2} and −e^{−π}, i.e. exponents −1 and −2 with imaginary part π/P = 2.
+  const double P = pi / 2.0;
+  Eigen::MatrixXd A0(2, 2), C(2, 2), S(2, 2);
+  A0 << -1.5, 2.0, -2.0, -1.5;
+  C << 0.5, 0.0, 0.0, -0.5;
+  S << 0.0, -0.5, -0.5, 0.0;
+  const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, S}});
+  expect_valid_factors(A, FactorPeriodicity::antiperiodic);
+  const FloquetFactors f(A);
+  const Eigen::VectorXcd mu = f.exponents();
+  EXPECT_NEAR(mu[0].real(), -1.0, 1e-10);
+  EXPECT_NEAR(mu[1].real(), -2.0, 1e-10);
+  EXPECT_DOUBLE_EQ(mu[0].imag(), pi / P);
+  EXPECT_EQ(f.signature(), Eigen::Vector2d(-1.0, -1.0));
+  // F(P) = −F(0).
+  EXPECT_LT((f.F(P) + f.F0()).norm() / f.F0().norm(), 1e-10);
+}
+
+TEST(FloquetFactors, EqualNegativeMultipliersPairIntoAPeriodicBlock) {
+  // Eigenvalues −0.1 ± iπ/P: the monodromy is −e^{−0.1P} I, one real 2×2 block with Im = π/P.
+  const double P = 2.0;
+  Eigen::MatrixXd A0(2, 2);
+  A0 << -0.1, pi / P, -pi / P, -0.1;
+  const auto A = PeriodicMatrix::constant(P, A0);
+  expect_valid_factors(A, FactorPeriodicity::periodic);
+  const FloquetFactors f(A);
+  ASSERT_EQ(f.blocks().size(), 1u);
+  EXPECT_EQ(f.blocks()[0].size, 2);
+  EXPECT_NEAR(f.blocks()[0].exponent.imag(), pi / P, 1e-14);
+}
+
+TEST(FloquetFactors, MixedSignsAreTwicePeriodic) {
+  // Mathieu in its first instability tongue (both multipliers negative) beside a decaying state.
+  const Model mathieu = load_model(examples_dir() / "mathieu-unstable.yaml");
+  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(3, 3), C = Eigen::MatrixXd::Zero(3, 3);
+  A0.topLeftCorner(2, 2) = mathieu.A.constant_term();
+  A0(2, 2) = -0.5;
+  A0(2, 0) = 0.3;  // coupling into the third state
+  C.topLeftCorner(2, 2) = mathieu.A.harmonics()[0].cos;
+  const auto A =
+      PeriodicMatrix::harmonic(mathieu.period, A0, {{1, C, Eigen::MatrixXd::Zero(3, 3)}});
+  expect_valid_factors(A, FactorPeriodicity::double_period);
+}
+
+TEST(FloquetFactors, DefectiveMonodromyFallsBackToTheLogarithm) {
+  Eigen::MatrixXd jordan(2, 2);
+  jordan << -0.5, 1.0, 0.0, -0.5;
+  const auto A = PeriodicMatrix::constant(1.0, jordan);
+  const FloquetFactors f(A);
+  EXPECT_TRUE(f.used_logarithm_fallback());
+  ASSERT_EQ(f.warnings().size(), 1u);
+  EXPECT_NE(f.warnings()[0].find("nearly defective"), std::string::npos);
+  EXPECT_LT((f.J() - jordan).norm(), 1e-10);
+  EXPECT_LT(factorization_error(A, f), 1e-10);
+  EXPECT_EQ(f.F0(), Eigen::MatrixXd::Identity(2, 2));
+}
+
+TEST(FloquetFactors, InverseFitReproducesTheInverseToItsReportedResidual) {
+  for (const char* file :
+       {"damped-mathieu.yaml", "vehicle-12-state.yaml", "mathieu-unstable.yaml"}) {
+    SCOPED_TRACE(file);
+    const Model m = load_model(examples_dir() / file);
+    for (int harmonics : {1, 3, 12}) {
+      FloquetFactorOptions options;
+      options.harmonics = harmonics;
+      const FloquetFactors f(m.A, options);
+      double largest = 0.0, deviation = 0.0;
+      for (int i = 0; i < 9; ++i) {
+        const double t = f.fit_period() * (0.0317 + 0.1093 * i);  // not on the sample grid
+        const Eigen::MatrixXd exact = f.F(t).inverse();
+        largest = std::max(largest, exact.norm());
+        deviation = std::max(deviation, (exact - f.inverse_fit()(t)).norm());
+      }
+      EXPECT_LE(deviation / largest, 1.5 * f.inverse_fit_residual() + 1e-13) << "K = " << harmonics;
+      EXPECT_LE(f.inverse_fit().highest_order(), harmonics);
+    }
+  }
+}
+
+TEST(FloquetFactors, GridHasTheRequestedPoints) {
+  const Model m = load_model(examples_dir() / "damped-mathieu.yaml");
+  FloquetFactorOptions options;
+  options.grid = 10;
+  const FloquetFactors f(m.A, options);
+  ASSERT_EQ(f.grid_times().size(), 10u);
+  EXPECT_EQ(f.steps() % 10, 0);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_NEAR(f.grid_times()[k], m.period * k / 10.0, 1e-14);
+    EXPECT_LT((f.grid_values()[k] - f.F(f.grid_times()[k])).norm(), 1e-14);
+  }
+}
+
+TEST(FloquetFactors, RejectsBadOptions) {
+  const auto A = PeriodicMatrix::constant(1.0, -Eigen::MatrixXd::Identity(2, 2));
+  FloquetFactorOptions bad;
+  bad.grid = -1;
+  EXPECT_THROW(FloquetFactors(A, bad), InputError);
+  bad.grid = 0;
+  bad.harmonics = -2;
+  EXPECT_THROW(FloquetFactors(A, bad), InputError);
+  EXPECT_THROW(FloquetFactors(PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Zero(2, 3))),
+               InputError);
+}
+
+}  // namespace

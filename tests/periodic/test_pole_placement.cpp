@@ -1,0 +1,166 @@
+#include "floquet/pole_placement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "floquet/errors.hpp"
+#include "floquet/exponents.hpp"
+#include "floquet/linalg/eigen.hpp"
+#include "floquet/model_file.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace floquet;
+using floquet::testing::examples_dir;
+constexpr double pi = std::numbers::pi;
+
+// Closed-loop exponents of A + B K_x by an independent computation (magnus4, fixed steps, other
+// than the library's own magnus6 check).
+Eigen::VectorXcd independent_closed_loop(const PeriodicMatrix& A, const PeriodicMatrix& B,
+                                         const PeriodicMatrix& K, int steps) {
+  const auto closed = PeriodicMatrix::callable(A.period(), A.rows(), A.cols(), [&](double t) {
+    return Eigen::MatrixXd(A(t) + B(t) * K(t));
+  });
+  ExponentOptions options;
+  options.rule = StepRule::magnus4;
+  options.steps = steps;
+  return poincare_exponents(closed, options).exponents;
+}
+
+double largest_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double P) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    double best = INFINITY;
+    for (Eigen::Index j = 0; j < b.size(); ++j)
+      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
+                                       std::remainder(a[i].imag() - b[j].imag(), 2 * pi / P)));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(PolePlacement, TimeInvariantModelMatchesTheExactResult) {
+  Eigen::MatrixXd A0(2, 2), B0(2, 1);
+  A0 << 0.0, 1.0, 2.0, -1.0;  // eigenvalues 1 and −2
+  B0 << 0.0, 1.0;
+  const auto A = PeriodicMatrix::constant(1.0, A0), B = PeriodicMatrix::constant(1.0, B0);
+  PlacementRequest request;
+  request.exponents = {-3.0};
+  const PlacementResult r = place_exponents(A, B, request);
+  ASSERT_EQ(r.controlled_modes, std::vector<int>{0});  // the unstable mode, automatically
+  const Eigen::MatrixXd K = r.gain(0.37);
+  EXPECT_LT((r.gain(0.0) - K).norm(), 1e-10 * K.norm());  // constant for an LTI model
+  Eigen::VectorXcd closed = linalg::eigenvalues(A0 + B0 * K);
+  EXPECT_LT(largest_gap(closed, Eigen::Vector2cd(-3.0, -2.0), 1.0), 1e-10);
+  EXPECT_LT(r.largest_deviation, 1e-10);
+}
+
+TEST(PolePlacement, DampedMathieuWithOneInput) {
+  // x'' + 0.1 x' + (1 − 0.4 cos 2t) x = u: in the first instability tongue (negative real
+  // multipliers, antiperiodic factors); move the unstable exponent to −0.5.
+  const double P = pi;
+  Eigen::MatrixXd A0(2, 2), C(2, 2), B0(2, 1);
+  A0 << 0.0, 1.0, -1.0, -0.1;
+  C << 0.0, 0.0, 0.4, 0.0;
+  B0 << 0.0, 1.0;
+  const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
+  const auto B = PeriodicMatrix::constant(P, B0);
+  EXPECT_EQ(poincare_exponents(A).stability, Stability::unstable);
+  PlacementRequest request;
+  request.exponents = {-0.5};
+  const PlacementResult r = place_exponents(A, B, request);
+  EXPECT_LT(r.largest_deviation, 1e-8);
+  const Eigen::VectorXcd independent = independent_closed_loop(A, B, r.gain, 2000);
+  EXPECT_LT(largest_gap(independent, r.expected, P), 1e-8);
+  // The ignored mode keeps its open-loop exponent; the placed one is −0.5 (+ iπ/P: antiperiodic).
+  const ExponentResult open = poincare_exponents(A);
+  EXPECT_NEAR(r.expected[0].real(), open.exponents[1].real(), 1e-10);
+  EXPECT_NEAR(r.expected[1].real(), -0.5, 1e-14);
+  EXPECT_NEAR(r.expected[1].imag(), 1.0, 1e-14);
+  EXPECT_GT(r.conditioning, 1e-3);
+}
+
+TEST(PolePlacement, TwelveStateVehicleWithSixInputs) {
+  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
+  ASSERT_TRUE(m.B.has_value());
+  auto check = [&](const PlacementRequest& request) {
+    const PlacementResult r = place_exponents(m.A, *m.B, request);
+    EXPECT_LT(r.largest_deviation, 1e-8);
+    const Eigen::VectorXcd independent = independent_closed_loop(m.A, *m.B, r.gain, 1024);
+    EXPECT_LT(largest_gap(independent, r.expected, m.period), 1e-8);
+    EXPECT_LT(r.gain_fit_residual, 1e-6);
+    return r;
+  };
+  // Automatic: the four position integrators and the two slowest real modes (the pitch pair would
+  // exceed six states). Moving them all makes the closed loop asymptotically stable.
+  PlacementRequest automatic;
+  automatic.exponents = {-1.0, -1.5, -2.0, -2.5, -3.0, -3.5};
+  const PlacementResult r = check(automatic);
+  EXPECT_EQ(r.controlled_modes, (std::vector<int>{0, 1, 2, 3, 4, 6}));
+  for (Eigen::Index i = 0; i < r.achieved.size(); ++i)
+    EXPECT_LT(r.achieved[i].real(), -0.8);
+  // With a complex pair among the controlled modes (block 5 is the pitch pair).
+  PlacementRequest with_pair;
+  with_pair.modes = {0, 1, 4, 5, 6};
+  with_pair.exponents = {-1.0, -1.5, {-2.0, 1.0}, {-2.0, -1.0}, -2.5, -3.0};
+  check(with_pair);
+}
+
+TEST(PolePlacement, ComplexPairsArePlacedAsRealBlocks) {
+  // An undamped oscillator with two inputs: place the pair at −1 ± 2i.
+  Eigen::MatrixXd A0(2, 2);
+  A0 << 0.0, 1.0, -4.0, 0.0;
+  const auto A = PeriodicMatrix::constant(2.0, A0);
+  const auto B = PeriodicMatrix::constant(2.0, Eigen::MatrixXd::Identity(2, 2));
+  PlacementRequest request;
+  request.exponents = {{-1.0, 2.0}, {-1.0, -2.0}};
+  const PlacementResult r = place_exponents(A, B, request);
+  EXPECT_LT(largest_gap(linalg::eigenvalues(A0 + r.gain(0.0)), r.expected, 1e9), 1e-10);
+  EXPECT_LT(r.largest_deviation, 1e-10);
+}
+
+TEST(PolePlacement, ImpossibleRequestsAreInputErrors) {
+  Eigen::MatrixXd A0(2, 2), B0(2, 1);
+  A0 << 0.0, 1.0, 2.0, -1.0;
+  B0 << 0.0, 1.0;
+  const auto A = PeriodicMatrix::constant(1.0, A0), B = PeriodicMatrix::constant(1.0, B0);
+  PlacementRequest too_many;
+  too_many.exponents = {-1.0, -2.0};
+  EXPECT_THROW(place_exponents(A, B, too_many), InputError);
+  PlacementRequest lonely;
+  lonely.exponents = {{-1.0, 1.0}};
+  EXPECT_THROW(place_exponents(A, B, lonely), InputError);
+  PlacementRequest unknown_mode;
+  unknown_mode.exponents = {-1.0};
+  unknown_mode.modes = {7};
+  EXPECT_THROW(place_exponents(A, B, unknown_mode), InputError);
+  PlacementRequest fine;
+  fine.exponents = {-1.0};
+  EXPECT_THROW(place_exponents(A, PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Ones(3, 1)), fine),
+               InputError);
+}
+
+TEST(PolePlacement, SingularInputMatrixNamesThePhase) {
+  // B(t) = [0, cos 2t]ᵀ vanishes at t = π/4: G_c is singular there.
+  Eigen::MatrixXd A0(2, 2), C(2, 2), Bc(2, 1);
+  A0 << 0.0, 1.0, -1.0, -0.1;
+  C << 0.0, 0.0, 0.4, 0.0;
+  Bc << 0.0, 1.0;
+  const auto A = PeriodicMatrix::harmonic(pi, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
+  const auto B = PeriodicMatrix::harmonic(pi, Eigen::MatrixXd::Zero(2, 1),
+                                          {{1, Bc, Eigen::MatrixXd::Zero(2, 1)}});
+  PlacementRequest request;
+  request.exponents = {-0.5};
+  try {
+    place_exponents(A, B, request);
+    FAIL() << "no error for a singular G_c";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("singular near t = 0.785"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("phase"), std::string::npos);
+  }
+}
+
+}  // namespace

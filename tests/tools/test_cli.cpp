@@ -216,6 +216,71 @@ TEST(Cli, FactorsBadInputLeavesNoFile) {
   }
 }
 
+TEST(Cli, PlaceWritesGainTableAndSidecar) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "gains.csv").string();
+  const CliRun r =
+      floquet_cli({"place", (examples_dir() / "vehicle-12-state.yaml").string(), "--exponents",
+                   "-1,-1.5,-2,-2.5,-3,-3.5", "--out", out, "--grid", "16"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = slurp(out);
+  EXPECT_EQ(csv.rfind("phase_rad,t_s,K(X_force|u),", 0), 0u);
+  EXPECT_EQ(count_lines(csv), 17);  // header + 16 phases
+  const std::string json = slurp((folder.path() / "gains.json").string());
+  for (const char* key : {"\"requested\": ", "\"achieved\": ", "\"Gc_conditioning\": ",
+                          "\"K_harmonics\": ", "\"largest_deviation\": "})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  const std::regex deviation("\"largest_deviation\": ([0-9.eE+-]+)");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(json, match, deviation));
+  EXPECT_LT(std::stod(match[1]), 1e-8);
+}
+
+TEST(Cli, PlaceBadInputExitsNonZeroAndLeavesNoFile) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "gains.csv").string();
+  // A damped Mathieu whose only input fades out twice a period: G_c is singular there.
+  const std::string singular = (folder.path() / "singular.yaml").string();
+  {
+    std::ofstream model(singular);
+    model << "format: floquet-model/1\nperiod: 3.141592653589793\nA:\n  constant: [[0, 1], [-1, "
+             "-0.1]]\n"
+             "  harmonics:\n    - {order: 1, cos: [[0, 0], [0.4, 0]]}\n"
+             "B:\n  constant: [[0], [0]]\n  harmonics:\n    - {order: 1, cos: [[0], [1]]}\n";
+  }
+  const std::string vehicle = (examples_dir() / "vehicle-12-state.yaml").string();
+  struct Case {
+    std::vector<std::string> args;
+    int exit_code;
+    std::string words;
+  };
+  const std::vector<Case> cases{
+      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6", "--modes", "0,1,2,3,4,99", "--out",
+        out},
+       2,
+       "mode 99 does not exist"},
+      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6,-7", "--out", out},
+       2,
+       "7 exponents requested for 6 inputs"},
+      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-0.5+0.3i", "--out", out},
+       2,
+       "needs its conjugate"},
+      {{"place", vehicle, "--exponents", "-1,-2,x,-4,-5,-6", "--out", out}, 2, "cannot read 'x'"},
+      {{"place", (examples_dir() / "markus-yamabe.yaml").string(), "--exponents", "-1", "--out",
+        out},
+       2,
+       "no B matrix"},
+      {{"place", singular, "--exponents", "-0.5", "--out", out}, 1, "singular near t ="},
+      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6"}, 2, "--out is required"}};
+  for (const Case& c : cases) {
+    const CliRun r = floquet_cli(c.args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << ::testing::PrintToString(c.args) << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << ::testing::PrintToString(c.args);
+    EXPECT_FALSE(std::filesystem::exists(folder.path() / "gains.json"));
+  }
+}
+
 TEST(Cli, HelpExitsZero) {
   const CliRun r = floquet_cli({"exponents", "--help"});
   EXPECT_EQ(r.exit_code, 0);

@@ -17,4 +17,7 @@ Action add_exponents_command(CLI::App& app);
 // M]`
 Action add_factors_command(CLI::App& app);
 
+// `floquet place MODEL --exponents LIST [--modes LIST] --out GAINS.csv [--grid N] [--harmonics K]`
+Action add_place_command(CLI::App& app);
+
 }  // namespace floquet::cli

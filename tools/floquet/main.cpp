@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const floquet::cli::Action exponents = floquet::cli::add_exponents_command(app);
   const floquet::cli::Action factors = floquet::cli::add_factors_command(app);
+  const floquet::cli::Action place = floquet::cli::add_place_command(app);
 
   try {
     app.parse(argc, argv);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("exponents")) return exponents();
     if (app.got_subcommand("factors")) return factors();
+    if (app.got_subcommand("place")) return place();
     std::cerr << "floquet: error: no command given (try --help)\n";
     return 2;
   } catch (const floquet::InputError& e) {

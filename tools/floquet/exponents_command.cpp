@@ -8,7 +8,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
 #include "floquet/model_file.hpp"
-#include "json_writer.hpp"
+#include "json_values.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -81,18 +81,12 @@ void print_json(const Model& model, const ExponentResult& r, double tolerance) {
   w.key("absolute_error_estimate").value(r.absolute_error_estimate);
   w.key("tolerance").value(tolerance);
   w.key("converged").value(r.converged);
-  w.key("multipliers").begin_array();
-  for (Eigen::Index i = 0; i < r.multipliers.size(); ++i)
-    w.value(r.multipliers[i]);
-  w.end_array();
-  w.key("log_multipliers").begin_array();
-  for (Eigen::Index i = 0; i < r.log_multipliers.size(); ++i)
-    w.value(r.log_multipliers[i]);
-  w.end_array();
-  w.key("exponents").begin_array();
-  for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
-    w.value(r.exponents[i]);
-  w.end_array();
+  w.key("multipliers");
+  write_complex_list(w, r.multipliers);
+  w.key("log_multipliers");
+  write_complex_list(w, r.log_multipliers);
+  w.key("exponents");
+  write_complex_list(w, r.exponents);
   w.key("verdicts").begin_array();
   for (Stability v : r.verdicts)
     w.value(to_string(v));

@@ -6,7 +6,7 @@
 #include "floquet/atomic_file.hpp"
 #include "floquet/floquet_factors.hpp"
 #include "floquet/model_file.hpp"
-#include "json_writer.hpp"
+#include "json_values.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -21,16 +21,6 @@ struct FactorsArguments {
   std::string method = "magnus6";
 };
 
-// A matrix as row-major nested lists, one row per line.
-void write_matrix(JsonWriter& w, const Eigen::MatrixXd& M) {
-  w.begin_array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const Eigen::RowVectorXd row = M.row(i);
-    w.inline_array(row.data(), static_cast<std::size_t>(row.size()));
-  }
-  w.end_array();
-}
-
 std::string factors_json(const Model& model, const FloquetFactors& f) {
   JsonWriter w;
   w.begin_object();
@@ -43,11 +33,8 @@ std::string factors_json(const Model& model, const FloquetFactors& f) {
   for (Eigen::Index i = 0; i < f.signature().size(); ++i)
     w.value(f.signature()[i]);
   w.end_array();
-  w.key("exponents").begin_array();
-  const Eigen::VectorXcd mu = f.exponents();
-  for (Eigen::Index i = 0; i < mu.size(); ++i)
-    w.value(mu[i]);
-  w.end_array();
+  w.key("exponents");
+  write_complex_list(w, f.exponents());
   w.key("J");
   write_matrix(w, f.J());
   w.key("blocks").begin_array();
@@ -76,19 +63,7 @@ std::string factors_json(const Model& model, const FloquetFactors& f) {
   w.key("Finv_harmonics").begin_object();
   w.key("period").value(f.fit_period());
   w.key("residual").value(f.inverse_fit_residual());
-  w.key("constant");
-  write_matrix(w, f.inverse_fit().constant_term());
-  w.key("harmonics").begin_array();
-  for (const Harmonic& h : f.inverse_fit().harmonics()) {
-    w.begin_object();
-    w.key("order").value(h.order);
-    w.key("cos");
-    write_matrix(w, h.cos);
-    w.key("sin");
-    write_matrix(w, h.sin);
-    w.end_object();
-  }
-  w.end_array();
+  write_harmonic_terms(w, f.inverse_fit());
   w.end_object();
   w.key("fallback_logarithm").value(f.used_logarithm_fallback());
   w.key("warnings").begin_array();

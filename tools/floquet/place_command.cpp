@@ -14,7 +14,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
-#include "json_writer.hpp"
+#include "json_values.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -107,15 +107,6 @@ std::string gain_csv(const Model& model, const PlacementResult& r) {
   return out.str();
 }
 
-void write_matrix(JsonWriter& w, const Eigen::MatrixXd& M) {
-  w.begin_array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const Eigen::RowVectorXd row = M.row(i);
-    w.inline_array(row.data(), static_cast<std::size_t>(row.size()));
-  }
-  w.end_array();
-}
-
 std::string sidecar_json(const Model& model, const PlacementRequest& request,
                          const PlacementResult& r) {
   JsonWriter w;
@@ -131,32 +122,16 @@ std::string sidecar_json(const Model& model, const PlacementRequest& request,
   for (const auto& z : request.exponents)
     w.value(z);
   w.end_array();
-  w.key("expected").begin_array();
-  for (Eigen::Index i = 0; i < r.expected.size(); ++i)
-    w.value(r.expected[i]);
-  w.end_array();
-  w.key("achieved").begin_array();
-  for (Eigen::Index i = 0; i < r.achieved.size(); ++i)
-    w.value(r.achieved[i]);
-  w.end_array();
+  w.key("expected");
+  write_complex_list(w, r.expected);
+  w.key("achieved");
+  write_complex_list(w, r.achieved);
   w.key("largest_deviation").value(r.largest_deviation);
   w.key("Gc_conditioning").value(r.conditioning);
   w.key("Gc_conditioning_t").value(r.conditioning_time);
   w.key("K_harmonics").begin_object();
   w.key("residual").value(r.gain_fit_residual);
-  w.key("constant");
-  write_matrix(w, r.gain_fit.constant_term());
-  w.key("harmonics").begin_array();
-  for (const Harmonic& h : r.gain_fit.harmonics()) {
-    w.begin_object();
-    w.key("order").value(h.order);
-    w.key("cos");
-    write_matrix(w, h.cos);
-    w.key("sin");
-    write_matrix(w, h.sin);
-    w.end_object();
-  }
-  w.end_array();
+  write_harmonic_terms(w, r.gain_fit);
   w.end_object();
   w.key("warnings").begin_array();
   for (const std::string& warning : r.warnings)

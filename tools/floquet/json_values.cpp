@@ -1,0 +1,37 @@
+#include "json_values.hpp"
+
+namespace floquet::cli {
+
+void write_matrix(JsonWriter& w, const Eigen::MatrixXd& M) {
+  w.begin_array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const Eigen::RowVectorXd row = M.row(i);
+    w.inline_array(row.data(), static_cast<std::size_t>(row.size()));
+  }
+  w.end_array();
+}
+
+void write_complex_list(JsonWriter& w, const Eigen::VectorXcd& values) {
+  w.begin_array();
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    w.value(values[i]);
+  w.end_array();
+}
+
+void write_harmonic_terms(JsonWriter& w, const PeriodicMatrix& series) {
+  w.key("constant");
+  write_matrix(w, series.constant_term());
+  w.key("harmonics").begin_array();
+  for (const Harmonic& h : series.harmonics()) {
+    w.begin_object();
+    w.key("order").value(h.order);
+    w.key("cos");
+    write_matrix(w, h.cos);
+    w.key("sin");
+    write_matrix(w, h.sin);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+}  // namespace floquet::cli

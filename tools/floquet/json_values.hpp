@@ -1,0 +1,19 @@
+// JSON encodings of the library's values shared by the CLI commands.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "floquet/periodic_matrix.hpp"
+#include "json_writer.hpp"
+
+namespace floquet::cli {
+
+// A matrix as row-major nested lists, one row per line.
+void write_matrix(JsonWriter& w, const Eigen::MatrixXd& M);
+// [[re, im], ...]
+void write_complex_list(JsonWriter& w, const Eigen::VectorXcd& values);
+// {"constant": M, "harmonics": [{"order": k, "cos": M, "sin": M}, ...]} without the closing brace
+// of the enclosing object, so that callers can add keys (period, residual) around it.
+void write_harmonic_terms(JsonWriter& w, const PeriodicMatrix& series);
+
+}  // namespace floquet::cli

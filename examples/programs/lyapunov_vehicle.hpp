@@ -38,8 +38,8 @@ inline Eigen::MatrixXd vehicle_lti_matrix() {
   A(3, 9) = -6.0;                  // roll restoring (p' ∝ −φ)
   A(4, 10) = -4.0;                 // pitch restoring (q' ∝ −θ)
   A(2, 4) = 0.25;                  // heave driven by pitch rate
-  A(3, 1) = 0.4, A(1, 3) = -0.3;  // roll–sway coupling (both ways)
-  A(4, 2) = 0.3;                  // pitch rate driven by heave
+  A(3, 1) = 0.4, A(1, 3) = -0.3;   // roll–sway coupling (both ways)
+  A(4, 2) = 0.3;                   // pitch rate driven by heave
   for (int i = 0; i < 6; ++i)
     A(6 + i, i) = 1.0;  // X' = u, …, ψ' = r
   return A;

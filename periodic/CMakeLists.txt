@@ -11,6 +11,7 @@ add_library(floquet_periodic
   src/exponents.cpp
   src/floquet_factors.cpp
   src/pole_placement.cpp
+  src/linearize.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

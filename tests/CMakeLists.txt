@@ -15,7 +15,8 @@ add_executable(test_periodic
   periodic/test_exponents.cpp
   periodic/test_step_rules.cpp
   periodic/test_floquet_factors.cpp
-  periodic/test_pole_placement.cpp)
+  periodic/test_pole_placement.cpp
+  periodic/test_linearize.cpp)
 target_include_directories(test_periodic PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
 target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_periodic PRIVATE

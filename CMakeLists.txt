@@ -39,6 +39,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(muparser REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(periodic)

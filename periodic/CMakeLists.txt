@@ -12,9 +12,10 @@ add_library(floquet_periodic
   src/floquet_factors.cpp
   src/pole_placement.cpp
   src/linearize.cpp
+  src/nonlinear_model_file.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE floquet_warnings yaml-cpp Threads::Threads Boost::headers)
+  PRIVATE floquet_warnings yaml-cpp Threads::Threads Boost::headers muparser::muparser)

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev liblapacke-dev libopenblas-dev libslicot-dev gfortran
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
-  libboost-dev python3-scipy
+  libboost-dev libmuparser-dev python3-scipy
 )
 
 missing=()

@@ -174,13 +174,17 @@ SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::Ve
 namespace {
 
 struct PhaseSamples {
+  Eigen::VectorXd mean_state, mean_input;  // orbit means of |x| and |u*| (thesis perturbations)
   std::vector<double> times;
   std::vector<Eigen::VectorXd> orbit;
   std::vector<Eigen::MatrixXd> A, B;
 };
 
+// Jacobians along the orbit at `phases` phases. The thesis perturbations come from the orbit means
+// of `reference` when given (so that a finer repetition perturbs by the same amounts).
 PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x0, int phases,
-                              const LinearizationOptions& options) {
+                              const LinearizationOptions& options,
+                              const PhaseSamples* reference = nullptr) {
   PhaseSamples out;
   const Eigen::Index n = s.states, m = s.inputs;
   Eigen::VectorXd x = x0;
@@ -189,26 +193,43 @@ PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x
     const double t = s.period * i / phases;
     x = integrate_state(s, x, t_previous, t, options.steady_state);
     t_previous = t;
-    const Eigen::VectorXd u = nominal(s, t);
-    Eigen::MatrixXd A(n, n), B(n, m);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double h = options.step_scale * std::max(std::abs(x[j]), 1.0);
-      Eigen::VectorXd plus = x, minus = x;
-      plus[j] += h;
-      minus[j] -= h;
-      A.col(j) =
-          (evaluate(s, plus, u, t, "Jacobian") - evaluate(s, minus, u, t, "Jacobian")) / (2.0 * h);
-    }
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double h = options.step_scale * std::max(std::abs(u[j]), 1.0);
-      Eigen::VectorXd plus = u, minus = u;
-      plus[j] += h;
-      minus[j] -= h;
-      B.col(j) =
-          (evaluate(s, x, plus, t, "Jacobian") - evaluate(s, x, minus, t, "Jacobian")) / (2.0 * h);
-    }
     out.times.push_back(t);
     out.orbit.push_back(x);
+  }
+  // Perturbation sizes: per phase and state (central), or one per state from the orbit (thesis).
+  const bool thesis = options.method == JacobianMethod::thesis;
+  Eigen::VectorXd mean_state = Eigen::VectorXd::Zero(n), mean_input = Eigen::VectorXd::Zero(m);
+  for (int i = 0; i < phases; ++i) {
+    mean_state += out.orbit[i].cwiseAbs() / phases;
+    mean_input += nominal(s, out.times[i]).cwiseAbs() / phases;
+  }
+  if (reference) mean_state = reference->mean_state, mean_input = reference->mean_input;
+  out.mean_state = mean_state;
+  out.mean_input = mean_input;
+  auto step = [&](double value, double mean) {
+    return thesis ? options.thesis_fraction * std::max(mean, options.thesis_floor)
+                  : options.step_scale * std::max(std::abs(value), 1.0);
+  };
+  // ∂g/∂z_j by a central difference, or the thesis's one-sided rate response.
+  auto column = [&](auto&& g, Eigen::VectorXd z, Eigen::Index j, double h) -> Eigen::VectorXd {
+    const double base = z[j];
+    z[j] = base + h;
+    const Eigen::VectorXd plus = g(z);
+    z[j] = thesis ? base : base - h;
+    const Eigen::VectorXd other = g(z);
+    return (plus - other) / (thesis ? h : 2.0 * h);
+  };
+  for (int i = 0; i < phases; ++i) {
+    const double t = out.times[i];
+    const Eigen::VectorXd& xi = out.orbit[i];
+    const Eigen::VectorXd u = nominal(s, t);
+    Eigen::MatrixXd A(n, n), B(n, m);
+    auto of_state = [&](const Eigen::VectorXd& z) { return evaluate(s, z, u, t, "Jacobian"); };
+    auto of_input = [&](const Eigen::VectorXd& z) { return evaluate(s, xi, z, t, "Jacobian"); };
+    for (Eigen::Index j = 0; j < n; ++j)
+      A.col(j) = column(of_state, xi, j, step(xi[j], mean_state[j]));
+    for (Eigen::Index j = 0; j < m; ++j)
+      B.col(j) = column(of_input, u, j, step(u[j], mean_input[j]));
     out.A.push_back(std::move(A));
     out.B.push_back(std::move(B));
   }
@@ -272,8 +293,8 @@ Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& gu
                                               std::max(result.B.constant_term().norm(), 1.0));
   }
   // Aliasing: the kept coefficients must not move when the phases are doubled.
-  const PhaseSamples finer =
-      sample_jacobians(system, result.steady_state.initial_state, 2 * options.phases, options);
+  const PhaseSamples finer = sample_jacobians(system, result.steady_state.initial_state,
+                                              2 * options.phases, options, &samples);
   result.aliasing_change =
       largest_coefficient_change(result.A, truncated_fit(P, finer.A, options.harmonics)) / scale;
   if (result.aliasing_change > 1e-6)

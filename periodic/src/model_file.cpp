@@ -13,152 +13,17 @@
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/matrix_market.hpp"
+#include "yaml_reader.hpp"
 
 namespace floquet {
 namespace {
 
 const std::string format_tag = "floquet-model/1";
 
-// Validating reader: every failure names the file, the key path and the line.
-class Reader {
+// The floquet-model/1 reader.
+class ModelReader : public detail::YamlReader {
  public:
-  Reader(std::string file, std::filesystem::path base)
-      : file_(std::move(file)), base_(std::move(base)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
-                         const std::string& why) const {
-    int line = 0;
-    if (at.IsDefined() && at.Mark().line >= 0) line = at.Mark().line + 1;
-    throw InputError(file_, field, why, line);
-  }
-
-  // Checks that `node` is a mapping whose keys are unique and all allowed.
-  void require_keys(const YAML::Node& node, const std::string& field,
-                    const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, field, "expected a mapping, got " + kind(node));
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-      if (!entry.first.IsScalar()) fail(entry.first, field, "keys must be plain names");
-      const std::string key = entry.first.Scalar();
-      const std::string where = field.empty() ? key : field + "." + key;
-      if (!seen.insert(key).second) fail(entry.first, where, "duplicate key");
-      if (!allowed.count(key)) {
-        std::string known;
-        for (const auto& k : allowed)
-          known += (known.empty() ? "" : ", ") + k;
-        fail(entry.first, where, "unknown key (allowed here: " + known + ")");
-      }
-    }
-  }
-
-  static std::string kind(const YAML::Node& node) {
-    switch (node.Type()) {
-      case YAML::NodeType::Null:
-        return "nothing (null)";
-      case YAML::NodeType::Scalar:
-        return "the scalar '" + node.Scalar() + "'";
-      case YAML::NodeType::Sequence:
-        return "a list";
-      case YAML::NodeType::Map:
-        return "a mapping";
-      default:
-        return "an undefined value";
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number, got " + kind(node));
-    const std::string& s = node.Scalar();
-    if (node.Tag() == "!")
-      fail(node, field, "expected a number, got the quoted string \"" + s + "\"");
-    std::string t = s;
-    if (!t.empty() && t[0] == '+') t.erase(0, 1);
-    static const std::set<std::string> specials{".inf",  ".Inf", ".INF", "-.inf", "-.Inf",
-                                                "-.INF", ".nan", ".NaN", ".NAN"};
-    if (specials.count(t)) fail(node, field, "must be finite, got " + s);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (ec == std::errc::result_out_of_range) fail(node, field, "number out of range: " + s);
-    if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-      fail(node, field, "expected a number, got '" + s + "'");
-    if (!std::isfinite(value)) fail(node, field, "must be finite, got " + s);
-    return value;
-  }
-
-  int integer(const YAML::Node& node, const std::string& field) const {
-    const double v = number(node, field);
-    if (v != std::floor(v) || std::abs(v) > 1e9)
-      fail(node, field, "expected an integer, got " + node.Scalar());
-    return static_cast<int>(v);
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a string, got " + kind(node));
-    return node.Scalar();
-  }
-
-  std::vector<std::string> names(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence()) fail(node, field, "expected a list of names, got " + kind(node));
-    std::vector<std::string> out;
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string where = field + "[" + std::to_string(i) + "]";
-      std::string name = text(node[i], where);
-      if (name.empty()) fail(node[i], where, "empty name");
-      if (!seen.insert(name).second) fail(node[i], where, "duplicate name '" + name + "'");
-      out.push_back(std::move(name));
-    }
-    return out;
-  }
-
-  // A row-major nested list, or {matrix-market: FILE}.
-  Eigen::MatrixXd matrix(const YAML::Node& node, const std::string& field) const {
-    if (node.IsMap()) {
-      require_keys(node, field, {"matrix-market"});
-      if (!node["matrix-market"]) fail(node, field + ".matrix-market", "missing");
-      const std::filesystem::path mtx =
-          base_ / text(node["matrix-market"], field + ".matrix-market");
-      try {
-        return read_matrix_market(mtx);
-      } catch (const InputError& e) {
-        fail(node["matrix-market"], field + ".matrix-market", e.what());
-      }
-    }
-    if (!node.IsSequence())
-      fail(node, field, "expected a matrix (a list of rows), got " + kind(node));
-    if (node.size() == 0) fail(node, field, "empty matrix");
-    const std::size_t rows = node.size();
-    std::size_t cols = 0;
-    for (std::size_t i = 0; i < rows; ++i) {
-      const std::string where = field + "[" + std::to_string(i) + "]";
-      if (!node[i].IsSequence())
-        fail(node[i], where, "expected a row (a list of numbers), got " + kind(node[i]));
-      if (i == 0) cols = node[i].size();
-      if (node[i].size() == 0) fail(node[i], where, "empty row");
-      if (node[i].size() != cols)
-        fail(node[i], where,
-             "row has " + std::to_string(node[i].size()) + " entries, row 0 has " +
-                 std::to_string(cols));
-    }
-    Eigen::MatrixXd M(rows, cols);
-    for (std::size_t i = 0; i < rows; ++i)
-      for (std::size_t j = 0; j < cols; ++j)
-        M(i, j) =
-            number(node[i][j], field + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
-    return M;
-  }
-
-  void require_shape(const YAML::Node& at, const std::string& field, const Eigen::MatrixXd& m,
-                     Eigen::Index rows, Eigen::Index cols) const {
-    const std::string got = ", got " + std::to_string(m.rows()) + "x" + std::to_string(m.cols());
-    if (rows >= 0 && cols >= 0 && (m.rows() != rows || m.cols() != cols))
-      fail(at, field,
-           "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix" + got);
-    if (rows >= 0 && cols < 0 && m.rows() != rows)
-      fail(at, field, "expected " + std::to_string(rows) + " rows (one per state)" + got);
-    if (cols >= 0 && rows < 0 && m.cols() != cols)
-      fail(at, field, "expected " + std::to_string(cols) + " columns (one per state)" + got);
-  }
+  using YamlReader::YamlReader;
 
   // A periodic matrix in any of the file forms; rows/cols < 0 mean "not yet known".
   PeriodicMatrix periodic(const YAML::Node& node, const std::string& field, double period,
@@ -249,13 +114,13 @@ class Reader {
   Model model(const YAML::Node& root) const {
     if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
     if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
-    require_keys(
-        root, "",
-        {"format", "name", "period", "omega", "states", "inputs", "outputs", "A", "B", "C"});
     if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
     const std::string format = text(root["format"], "format");
     if (format != format_tag)
       fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
+    require_keys(
+        root, "",
+        {"format", "name", "period", "omega", "states", "inputs", "outputs", "A", "B", "C"});
 
     Model m;
     if (root["name"]) m.name = text(root["name"], "name");
@@ -307,10 +172,6 @@ class Reader {
     }
     return m;
   }
-
- private:
-  std::string file_;
-  std::filesystem::path base_;
 };
 
 // ---- writing ---------------------------------------------------------------------------------
@@ -406,7 +267,7 @@ Model parse_model(const std::string& text, const std::string& source,
     throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
                      e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
-  return Reader(source, base_folder).model(root);
+  return ModelReader(source, base_folder).model(root);
 }
 
 Model load_model(const std::filesystem::path& path) {

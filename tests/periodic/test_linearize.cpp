@@ -73,6 +73,29 @@ TEST(Linearize, RecoversAKnownOrbitAndItsLinearization) {
   EXPECT_TRUE(r.warnings.empty());
 }
 
+TEST(Linearize, ThesisMethodIsTheOneSidedFinitePerturbation) {
+  // On the known orbit f = A e + N(e), N = (e0 e1, e2²/2, −e0²): a one-sided perturbation δ_j of
+  // state j gives A(:, j) + N(δ_j e_j)/δ_j, i.e. A(2,0) − δ_0 and A(1,2) + δ_2/2, with
+  // δ_j = 0.1 · mean_i |x*_j(t_i)| (thesis eqs. 2.35–2.36, 10 % of the nominal value).
+  const KnownOrbit k;
+  LinearizationOptions options;
+  options.method = JacobianMethod::thesis;
+  options.phases = 16;
+  options.harmonics = 2;
+  const Linearization r = linearize(k.system(), k.orbit(0.0), options);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& x : r.orbit)
+    mean += x.cwiseAbs() / 16.0;
+  const Eigen::Vector3d delta = 0.1 * mean.cwiseMax(0.01);
+  for (std::size_t i = 0; i < r.A_samples.size(); ++i) {
+    const Eigen::MatrixXd exact = k.A(r.phase_times[i]);
+    EXPECT_NEAR(r.A_samples[i](2, 0), exact(2, 0) - delta[0], 1e-9);
+    EXPECT_NEAR(r.A_samples[i](1, 2), exact(1, 2) + 0.5 * delta[2], 1e-9);
+    EXPECT_NEAR(r.A_samples[i](0, 0), exact(0, 0), 1e-9);  // N(δ e_0) has no first component
+  }
+  EXPECT_LT(r.aliasing_change, 1e-7);
+}
+
 TEST(Linearize, DrivenPendulumGivesTheMathieuEquation) {
   // θ'' + (g/l − (aΩ²/l) cos Ωt) sin θ = 0 with g/l = 1, aΩ²/l = 0.4, Ω = 2: linearized at θ = 0
   // it is x'' + (1 − 0.4 cos 2t) x = 0, the shipped mathieu-unstable model.

@@ -281,6 +281,63 @@ TEST(Cli, PlaceBadInputExitsNonZeroAndLeavesNoFile) {
   }
 }
 
+TEST(Cli, LinearizeThePendulumGivesTheMathieuExponents) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "pendulum.yaml").string();
+  const std::string report = (folder.path() / "report.json").string();
+  const std::string nonlinear =
+      (examples_dir().parent_path() / "nonlinear" / "driven-pendulum.yaml").string();
+  const CliRun r = floquet_cli({"linearize", nonlinear, "--phases", "12", "--harmonics", "2",
+                                "--out", out, "--report", report});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliRun linear = floquet_cli({"exponents", out, "--json"});
+  const CliRun direct =
+      floquet_cli({"exponents", (examples_dir() / "mathieu-unstable.yaml").string(), "--json"});
+  ASSERT_EQ(linear.exit_code, 0) << linear.err;
+  EXPECT_NEAR(first_exponent_real(linear.out), first_exponent_real(direct.out), 1e-9);
+  const std::string json = slurp(report);
+  for (const char* key : {"\"steady_state\": ", "\"residual\": ", "\"A_mean\": ", "\"A_rms\": ",
+                          "\"A_fit_residual\": ", "\"aliasing_change\": "})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(slurp(out).find("inputs: [\"u\"]"), std::string::npos);
+}
+
+TEST(Cli, LinearizeBadInputExitsNonZeroAndLeavesNoFile) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "model.yaml").string();
+  const auto bad = [](const char* name) {
+    return (std::filesystem::path(FLOQUET_TEST_DATA_DIR) / "bad_nonlinear" / name).string();
+  };
+  struct Case {
+    std::vector<std::string> args;
+    int exit_code;
+    std::string words;
+  };
+  const std::vector<Case> cases{
+      {{"linearize", bad("unknown-symbol.yaml"), "--out", out},
+       2,
+       "equations.omega: in \"-sin(theta) + zeta\""},
+      {{"linearize", bad("division-by-zero.yaml"), "--out", out},
+       2,
+       "\"1/theta\" is not finite at the guess"},
+      {{"linearize", bad("missing-equation.yaml"), "--out", out},
+       2,
+       "no equation for state 'omega'"},
+      {{"linearize", bad("drift-not-marked.yaml"), "--out", out}, 1, "linearize: shooting"},
+      {{"linearize", bad("unknown-symbol.yaml"), "--out", out, "--method", "forward"},
+       2,
+       "--method"},
+      {{"linearize", (examples_dir() / "damped-mathieu.yaml").string(), "--out", out},
+       2,
+       "floquet-nonlinear/1"}};
+  for (const Case& c : cases) {
+    const CliRun r = floquet_cli(c.args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << ::testing::PrintToString(c.args) << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << ::testing::PrintToString(c.args);
+  }
+}
+
 TEST(Cli, HelpExitsZero) {
   const CliRun r = floquet_cli({"exponents", "--help"});
   EXPECT_EQ(r.exit_code, 0);

@@ -20,4 +20,8 @@ Action add_factors_command(CLI::App& app);
 // `floquet place MODEL --exponents LIST [--modes LIST] --out GAINS.csv [--grid N] [--harmonics K]`
 Action add_place_command(CLI::App& app);
 
+// `floquet linearize NONLINEAR.yaml --out MODEL.yaml [--phases N] [--harmonics K]
+//  [--method central|thesis] [--report FILE.json]`
+Action add_linearize_command(CLI::App& app);
+
 }  // namespace floquet::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const floquet::cli::Action exponents = floquet::cli::add_exponents_command(app);
   const floquet::cli::Action factors = floquet::cli::add_factors_command(app);
   const floquet::cli::Action place = floquet::cli::add_place_command(app);
+  const floquet::cli::Action linearize = floquet::cli::add_linearize_command(app);
 
   try {
     app.parse(argc, argv);
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("exponents")) return exponents();
     if (app.got_subcommand("factors")) return factors();
     if (app.got_subcommand("place")) return place();
+    if (app.got_subcommand("linearize")) return linearize();
     std::cerr << "floquet: error: no command given (try --help)\n";
     return 2;
   } catch (const floquet::InputError& e) {

@@ -1,0 +1,250 @@
+#include "floquet/nonlinear_model_file.hpp"
+
+#include <muParser.h>
+
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "floquet/errors.hpp"
+#include "yaml_reader.hpp"
+
+namespace floquet {
+namespace {
+
+const std::string format_tag = "floquet-nonlinear/1";
+
+// Compiled expressions with the variable storage muParser binds to (never moved once bound).
+struct Evaluator {
+  std::vector<double> x, u;
+  double t = 0.0;
+  std::vector<mu::Parser> equations, nominal;
+};
+
+bool valid_identifier(const std::string& name) {
+  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+  return std::regex_match(name, identifier);
+}
+
+class NonlinearReader : public detail::YamlReader {
+ public:
+  using YamlReader::YamlReader;
+
+  NonlinearModel model(const YAML::Node& root) const {
+    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
+    if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
+    if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
+    if (text(root["format"], "format") != format_tag)
+      fail(root["format"], "format",
+           "must be '" + format_tag + "', got '" + root["format"].Scalar() + "'");
+    require_keys(
+        root, "",
+        {"format", "name", "period", "omega", "parameters", "states", "inputs", "equations"});
+    NonlinearModel m;
+    if (root["name"]) m.name = text(root["name"], "name");
+    if (root["period"] && root["omega"])
+      fail(root["omega"], "omega", "give either period or omega, not both");
+    if (root["period"]) {
+      m.period = number(root["period"], "period");
+      if (m.period <= 0.0) fail(root["period"], "period", "must be > 0");
+    } else if (root["omega"]) {
+      const double omega = number(root["omega"], "omega");
+      if (omega <= 0.0) fail(root["omega"], "omega", "must be > 0");
+      m.omega = omega;
+      m.period = 2.0 * std::numbers::pi / omega;
+    } else {
+      fail(root, "period", "missing (give period in s or omega in rad/s)");
+    }
+
+    std::set<std::string> used{"t"};
+    auto claim = [&](const YAML::Node& at, const std::string& field, const std::string& name) {
+      if (!valid_identifier(name))
+        fail(at, field, "'" + name + "' is not a valid name (letters, digits, _)");
+      if (!used.insert(name).second)
+        fail(at, field, "the name '" + name + "' is already used (or is t)");
+    };
+    if (root["parameters"]) {
+      const YAML::Node p = root["parameters"];
+      if (!p.IsMap())
+        fail(p, "parameters", "expected a mapping of names to numbers, got " + kind(p));
+      for (const auto& entry : p) {
+        const std::string name = entry.first.Scalar();
+        claim(entry.first, "parameters." + name, name);
+        m.parameters[name] = number(entry.second, "parameters." + name);
+      }
+    }
+    if (!root["states"]) fail(root, "states", "missing");
+    const YAML::Node states = root["states"];
+    if (!states.IsSequence() || states.size() == 0)
+      fail(states, "states", "expected a non-empty list of {name, guess}");
+    std::vector<double> guess;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const std::string field = "states[" + std::to_string(i) + "]";
+      require_keys(states[i], field, {"name", "guess", "drift"});
+      if (!states[i]["name"]) fail(states[i], field + ".name", "missing");
+      const std::string name = text(states[i]["name"], field + ".name");
+      claim(states[i]["name"], field + ".name", name);
+      m.states.push_back(name);
+      guess.push_back(states[i]["guess"] ? number(states[i]["guess"], field + ".guess") : 0.0);
+      bool drift = false;
+      if (states[i]["drift"]) {
+        const std::string flag = text(states[i]["drift"], field + ".drift");
+        if (flag != "true" && flag != "false")
+          fail(states[i]["drift"], field + ".drift", "must be true or false");
+        drift = flag == "true";
+      }
+      m.system.drift.push_back(drift);
+    }
+    m.guess = Eigen::Map<Eigen::VectorXd>(guess.data(), static_cast<Eigen::Index>(guess.size()));
+    if (root["inputs"]) {
+      const YAML::Node inputs = root["inputs"];
+      if (!inputs.IsSequence()) fail(inputs, "inputs", "expected a list of {name, nominal}");
+      for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const std::string field = "inputs[" + std::to_string(i) + "]";
+        require_keys(inputs[i], field, {"name", "nominal"});
+        if (!inputs[i]["name"]) fail(inputs[i], field + ".name", "missing");
+        const std::string name = text(inputs[i]["name"], field + ".name");
+        claim(inputs[i]["name"], field + ".name", name);
+        m.inputs.push_back(name);
+        m.nominal_inputs.push_back(
+            inputs[i]["nominal"] ? text(inputs[i]["nominal"], field + ".nominal") : "0");
+      }
+    }
+    if (!root["equations"]) fail(root, "equations", "missing");
+    const YAML::Node equations = root["equations"];
+    if (!equations.IsMap())
+      fail(equations, "equations", "expected a mapping of state names to expressions");
+    m.equations.assign(m.states.size(), "");
+    std::vector<YAML::Node> equation_nodes(m.states.size());
+    for (const auto& entry : equations) {
+      const std::string name = entry.first.Scalar();
+      const auto it = std::find(m.states.begin(), m.states.end(), name);
+      if (it == m.states.end())
+        fail(entry.first, "equations." + name, "no state is called '" + name + "'");
+      const std::size_t k = static_cast<std::size_t>(it - m.states.begin());
+      if (!m.equations[k].empty()) fail(entry.first, "equations." + name, "duplicate equation");
+      m.equations[k] = text(entry.second, "equations." + name);
+      if (m.equations[k].empty()) fail(entry.second, "equations." + name, "empty expression");
+      equation_nodes[k] = entry.second;
+    }
+    for (std::size_t k = 0; k < m.states.size(); ++k)
+      if (m.equations[k].empty())
+        fail(equations, "equations", "no equation for state '" + m.states[k] + "'");
+
+    compile(m, equation_nodes, inputs_nodes(root));
+    return m;
+  }
+
+ private:
+  std::vector<YAML::Node> inputs_nodes(const YAML::Node& root) const {
+    std::vector<YAML::Node> nodes;
+    if (root["inputs"])
+      for (std::size_t i = 0; i < root["inputs"].size(); ++i)
+        nodes.push_back(root["inputs"][i]);
+    return nodes;
+  }
+
+  void compile(NonlinearModel& m, const std::vector<YAML::Node>& equation_nodes,
+               const std::vector<YAML::Node>& input_nodes) const {
+    auto e = std::make_shared<Evaluator>();
+    e->x.assign(m.states.size(), 0.0);
+    e->u.assign(m.inputs.size(), 0.0);
+    e->equations.resize(m.states.size());
+    e->nominal.resize(m.inputs.size());
+    auto prepare = [&](mu::Parser& p, bool with_states) {
+      p.DefineVar("t", &e->t);
+      for (const auto& [name, value] : m.parameters)
+        p.DefineConst(name, value);
+      if (!m.parameters.count("pi")) p.DefineConst("pi", std::numbers::pi);
+      if (with_states) {
+        for (std::size_t i = 0; i < m.states.size(); ++i)
+          p.DefineVar(m.states[i], &e->x[i]);
+        for (std::size_t i = 0; i < m.inputs.size(); ++i)
+          p.DefineVar(m.inputs[i], &e->u[i]);
+      }
+    };
+    // Nominal inputs: functions of t and the parameters only.
+    e->t = 0.0;
+    for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+      const std::string field = "inputs[" + std::to_string(i) + "].nominal";
+      try {
+        prepare(e->nominal[i], false);
+        e->nominal[i].SetExpr(m.nominal_inputs[i]);
+        e->u[i] = e->nominal[i].Eval();
+      } catch (const mu::Parser::exception_type& error) {
+        fail(input_nodes[i]["nominal"], field,
+             "in \"" + m.nominal_inputs[i] + "\": " + error.GetMsg());
+      }
+      if (!std::isfinite(e->u[i]))
+        fail(input_nodes[i]["nominal"], field,
+             "\"" + m.nominal_inputs[i] + "\" is not finite at t = 0");
+    }
+    for (std::size_t i = 0; i < m.states.size(); ++i)
+      e->x[i] = m.guess[static_cast<Eigen::Index>(i)];
+    for (std::size_t k = 0; k < m.states.size(); ++k) {
+      const std::string field = "equations." + m.states[k];
+      double value = 0.0;
+      try {
+        prepare(e->equations[k], true);
+        e->equations[k].SetExpr(m.equations[k]);
+        value = e->equations[k].Eval();
+      } catch (const mu::Parser::exception_type& error) {
+        fail(equation_nodes[k], field, "in \"" + m.equations[k] + "\": " + error.GetMsg());
+      }
+      if (!std::isfinite(value))
+        fail(equation_nodes[k], field,
+             "\"" + m.equations[k] + "\" is not finite at the guess (t = 0)");
+    }
+
+    NonlinearSystem& s = m.system;
+    s.period = m.period;
+    s.states = static_cast<Eigen::Index>(m.states.size());
+    s.inputs = static_cast<Eigen::Index>(m.inputs.size());
+    s.rhs = [e](const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t) {
+      std::copy(x.data(), x.data() + x.size(), e->x.begin());
+      std::copy(u.data(), u.data() + u.size(), e->u.begin());
+      e->t = t;
+      Eigen::VectorXd dx(static_cast<Eigen::Index>(e->equations.size()));
+      for (std::size_t k = 0; k < e->equations.size(); ++k)
+        dx[static_cast<Eigen::Index>(k)] = e->equations[k].Eval();
+      return dx;
+    };
+    if (!m.inputs.empty())
+      s.nominal_input = [e](double t) {
+        e->t = t;
+        Eigen::VectorXd u(static_cast<Eigen::Index>(e->nominal.size()));
+        for (std::size_t k = 0; k < e->nominal.size(); ++k)
+          u[static_cast<Eigen::Index>(k)] = e->nominal[k].Eval();
+        return u;
+      };
+  }
+};
+
+}  // namespace
+
+NonlinearModel parse_nonlinear_model(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
+                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  return NonlinearReader(source, ".").model(root);
+}
+
+NonlinearModel load_nonlinear_model(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot open for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  return parse_nonlinear_model(content.str(), file);
+}
+
+}  // namespace floquet

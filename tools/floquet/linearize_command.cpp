@@ -1,0 +1,119 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "floquet/atomic_file.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/linearize.hpp"
+#include "floquet/model_file.hpp"
+#include "floquet/nonlinear_model_file.hpp"
+#include "json_values.hpp"
+
+namespace floquet::cli {
+namespace {
+
+struct LinearizeArguments {
+  std::string model;
+  std::string out;
+  std::string report;
+  std::string method = "central";
+  int phases = 24;
+  int harmonics = 4;
+};
+
+std::string report_json(const NonlinearModel& model, const Linearization& r,
+                        const LinearizeArguments& args) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("model").value(model.name);
+  w.key("method").value(args.method);
+  w.key("phases").value(args.phases);
+  w.key("harmonics").value(args.harmonics);
+  w.key("steady_state").begin_object();
+  w.key("residual").value(r.steady_state.residual);
+  w.key("newton_iterations").value(r.steady_state.newton_iterations);
+  const Eigen::VectorXd& x0 = r.steady_state.initial_state;
+  w.key("initial_state").inline_array(x0.data(), static_cast<std::size_t>(x0.size()));
+  w.end_object();
+  w.key("A_mean");
+  write_matrix(w, r.A_mean);
+  w.key("A_rms");
+  write_matrix(w, r.A_rms);
+  w.key("A_fit_residual").value(r.A_fit_residual);
+  w.key("B_fit_residual").value(r.B_fit_residual);
+  w.key("aliasing_change").value(r.aliasing_change);
+  w.key("warnings").begin_array();
+  for (const std::string& warning : r.warnings)
+    w.value(warning);
+  w.end_array();
+  w.end_object();
+  return w.str() + "\n";
+}
+
+}  // namespace
+
+Action add_linearize_command(CLI::App& app) {
+  auto args = std::make_shared<LinearizeArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "linearize",
+      "linear time-periodic model of a nonlinear periodic system about its periodic steady state");
+  sub->add_option("NONLINEAR", args->model, "nonlinear model file (floquet-nonlinear/1)")
+      ->required();
+  sub->add_option("--out", args->out, "output model file (floquet-model/1)")->required();
+  sub->add_option("--phases", args->phases, "Jacobians at N phases over one period")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--harmonics", args->harmonics, "highest harmonic order kept in A(t) and B(t)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option(
+         "--method", args->method,
+         "central (central differences, default) or thesis (averaged finite perturbation, thesis "
+         "eqs. 2.35-2.36)")
+      ->check(CLI::IsMember({"central", "thesis"}));
+  sub->add_option("--report", args->report,
+                  "JSON report: steady state, A mean and RMS, fit residuals, aliasing");
+  return [args]() {
+    const NonlinearModel nonlinear = load_nonlinear_model(args->model);
+    LinearizationOptions options;
+    options.phases = args->phases;
+    options.harmonics = args->harmonics;
+    options.method = args->method == "thesis" ? JacobianMethod::thesis : JacobianMethod::central;
+    std::cerr << "linearize: periodic steady state of " << nonlinear.states.size()
+              << " states, then Jacobians at " << args->phases << " phases (and "
+              << 2 * args->phases << " for the aliasing check)\n";
+    Linearization r;
+    try {
+      r = linearize(nonlinear.system, nonlinear.guess, options);
+    } catch (const NumericalError& e) {
+      throw NumericalError(std::string("linearize: ") + e.what());
+    }
+    Model model;
+    model.name = nonlinear.name.empty() ? "linearized" : nonlinear.name + " (linearized)";
+    model.period = nonlinear.period;
+    model.omega = nonlinear.omega;
+    model.states = nonlinear.states;
+    model.inputs = nonlinear.inputs;
+    model.A = r.A;
+    if (!nonlinear.inputs.empty()) model.B = r.B;
+    save_model(model, args->out);
+    if (!args->report.empty()) {
+      try {
+        write_file_atomically(args->report, report_json(nonlinear, r, *args));
+      } catch (...) {
+        std::filesystem::remove(args->out);  // both or neither
+        throw;
+      }
+    }
+    std::cout << "linearized " << (nonlinear.name.empty() ? args->model : nonlinear.name)
+              << ": steady-state residual " << r.steady_state.residual << " after "
+              << r.steady_state.newton_iterations << " Newton iterations, A fit residual "
+              << r.A_fit_residual << ", aliasing change " << r.aliasing_change << "; written to "
+              << args->out << "\n";
+    for (const std::string& warning : r.warnings)
+      std::cerr << "floquet: warning: " << warning << "\n";
+    return 0;
+  };
+}
+
+}  // namespace floquet::cli

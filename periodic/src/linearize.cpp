@@ -112,7 +112,11 @@ SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::Ve
     return d.size() ? d.cwiseAbs().maxCoeff() / scale : 0.0;
   };
 
+  auto report = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
   Eigen::VectorXd x = guess;
+  report("warm-up: " + std::to_string(options.warmup_periods) + " periods of plain integration");
   for (int p = 0; p < options.warmup_periods; ++p)
     x = with_drift_reset(map(x));
 
@@ -152,6 +156,8 @@ SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::Ve
     x = trial;
     d = trial_defect;
     result.residual = trial_residual;
+    report("shooting: Newton iteration " + std::to_string(result.newton_iterations) +
+           ", periodicity defect " + short_number(result.residual));
   }
   result.converged = result.residual <= options.tolerance;
   if (!result.converged)
@@ -267,7 +273,13 @@ Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& gu
     result.warnings.push_back(std::to_string(options.phases) + " phases cannot resolve " +
                               std::to_string(options.harmonics) + " harmonics (need at least " +
                               std::to_string(2 * options.harmonics + 1) + ")");
-  result.steady_state = periodic_steady_state(system, guess, options.steady_state);
+  SteadyStateOptions steady = options.steady_state;
+  if (!steady.progress) steady.progress = options.progress;
+  result.steady_state = periodic_steady_state(system, guess, steady);
+  if (options.progress)
+    options.progress("Jacobians at " + std::to_string(options.phases) +
+                     " phases (steady-state defect " + short_number(result.steady_state.residual) +
+                     ")");
   const double P = system.period;
   PhaseSamples samples =
       sample_jacobians(system, result.steady_state.initial_state, options.phases, options);
@@ -293,6 +305,8 @@ Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& gu
                                               std::max(result.B.constant_term().norm(), 1.0));
   }
   // Aliasing: the kept coefficients must not move when the phases are doubled.
+  if (options.progress)
+    options.progress("aliasing check with " + std::to_string(2 * options.phases) + " phases");
   const PhaseSamples finer = sample_jacobians(system, result.steady_state.initial_state,
                                               2 * options.phases, options, &samples);
   result.aliasing_change =

@@ -79,9 +79,7 @@ Action add_linearize_command(CLI::App& app) {
     options.phases = args->phases;
     options.harmonics = args->harmonics;
     options.method = args->method == "thesis" ? JacobianMethod::thesis : JacobianMethod::central;
-    std::cerr << "linearize: periodic steady state of " << nonlinear.states.size()
-              << " states, then Jacobians at " << args->phases << " phases (and "
-              << 2 * args->phases << " for the aliasing check)\n";
+    options.progress = [](const std::string& line) { std::cerr << "linearize: " << line << "\n"; };
     Linearization r;
     try {
       r = linearize(nonlinear.system, nonlinear.guess, options);

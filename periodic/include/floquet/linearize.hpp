@@ -32,6 +32,7 @@ struct SteadyStateOptions {
   double tolerance = 1e-11;  // on ‖x(P) − x(0)‖∞ / max(1, ‖x(0)‖∞) of the shot states
   double relative_tolerance = 1e-12;  // of the RKF 7(8) integrator
   double absolute_tolerance = 1e-14;
+  std::function<void(const std::string&)> progress;  // one line per stage; empty: silent
 };
 
 struct SteadyState {
@@ -68,6 +69,9 @@ struct LinearizationOptions {
   SteadyStateOptions steady_state;
   // Central-difference step for state j: step_scale · max(|x*_j(t_i)|, 1) (ε^{1/3} ≈ 6e-6).
   double step_scale = 6e-6;
+  // Called with a one-line description at each stage (warm-up, every Newton iteration, the
+  // Jacobians, the aliasing check); empty: silent. The library itself never prints.
+  std::function<void(const std::string&)> progress;
 };
 
 struct Linearization {

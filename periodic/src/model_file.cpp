@@ -124,20 +124,7 @@ class ModelReader : public detail::YamlReader {
 
     Model m;
     if (root["name"]) m.name = text(root["name"], "name");
-    if (root["period"] && root["omega"])
-      fail(root["omega"], "omega", "give either period or omega, not both");
-    if (root["period"]) {
-      m.period = number(root["period"], "period");
-      if (m.period <= 0.0)
-        fail(root["period"], "period", "must be > 0, got " + root["period"].Scalar());
-    } else if (root["omega"]) {
-      const double omega = number(root["omega"], "omega");
-      if (omega <= 0.0) fail(root["omega"], "omega", "must be > 0, got " + root["omega"].Scalar());
-      m.omega = omega;
-      m.period = 2.0 * std::numbers::pi / omega;
-    } else {
-      fail(root, "period", "missing (give period in s or omega in rad/s)");
-    }
+    m.period = period(root, m.omega);
 
     if (!root["A"]) fail(root, "A", "missing");
     m.A = periodic(root["A"], "A", m.period, -1, -1, false);
@@ -260,30 +247,12 @@ void write_names(std::ostringstream& out, const std::string& key,
 
 Model parse_model(const std::string& text, const std::string& source,
                   const std::filesystem::path& base_folder) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
-                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
-  return ModelReader(source, base_folder).model(root);
+  return ModelReader(source, base_folder).model(detail::parse_yaml(text, source));
 }
 
 Model load_model(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(file, "", "is a folder, not a model file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  const std::string text = content.str();
-  if (text.find('\0') != std::string::npos)
-    throw InputError(file, "", "binary data, not a YAML/JSON model file");
-  return parse_model(text, file, path.has_parent_path() ? path.parent_path() : ".");
+  return parse_model(detail::read_input_file(path), path.string(),
+                     path.has_parent_path() ? path.parent_path() : ".");
 }
 
 std::string format_model(const Model& model) {

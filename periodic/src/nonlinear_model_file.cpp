@@ -45,19 +45,7 @@ class NonlinearReader : public detail::YamlReader {
         {"format", "name", "period", "omega", "parameters", "states", "inputs", "equations"});
     NonlinearModel m;
     if (root["name"]) m.name = text(root["name"], "name");
-    if (root["period"] && root["omega"])
-      fail(root["omega"], "omega", "give either period or omega, not both");
-    if (root["period"]) {
-      m.period = number(root["period"], "period");
-      if (m.period <= 0.0) fail(root["period"], "period", "must be > 0");
-    } else if (root["omega"]) {
-      const double omega = number(root["omega"], "omega");
-      if (omega <= 0.0) fail(root["omega"], "omega", "must be > 0");
-      m.omega = omega;
-      m.period = 2.0 * std::numbers::pi / omega;
-    } else {
-      fail(root, "period", "missing (give period in s or omega in rad/s)");
-    }
+    m.period = period(root, m.omega);
 
     std::set<std::string> used{"t"};
     auto claim = [&](const YAML::Node& at, const std::string& field, const std::string& name) {
@@ -226,25 +214,11 @@ class NonlinearReader : public detail::YamlReader {
 }  // namespace
 
 NonlinearModel parse_nonlinear_model(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
-                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
-  return NonlinearReader(source, ".").model(root);
+  return NonlinearReader(source, ".").model(detail::parse_yaml(text, source));
 }
 
 NonlinearModel load_nonlinear_model(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return parse_nonlinear_model(content.str(), file);
+  return parse_nonlinear_model(detail::read_input_file(path), path.string());
 }
 
 }  // namespace floquet

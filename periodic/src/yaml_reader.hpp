@@ -7,7 +7,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -158,6 +162,25 @@ class YamlReader {
       fail(at, field, "expected " + std::to_string(cols) + " columns (one per state)" + got);
   }
 
+  // The period (s) from exactly one of `period` (s, > 0) or `omega` (rad/s, > 0; P = 2π/ω);
+  // `omega` receives ω when the file gave it.
+  double period(const YAML::Node& root, std::optional<double>& omega) const {
+    if (root["period"] && root["omega"])
+      fail(root["omega"], "omega", "give either period or omega, not both");
+    if (root["period"]) {
+      const double P = number(root["period"], "period");
+      if (P <= 0.0) fail(root["period"], "period", "must be > 0, got " + root["period"].Scalar());
+      return P;
+    }
+    if (root["omega"]) {
+      const double w = number(root["omega"], "omega");
+      if (w <= 0.0) fail(root["omega"], "omega", "must be > 0, got " + root["omega"].Scalar());
+      omega = w;
+      return 2.0 * std::numbers::pi / w;
+    }
+    fail(root, "period", "missing (give period in s or omega in rad/s)");
+  }
+
   const std::string& file() const { return file_; }
   const std::filesystem::path& base() const { return base_; }
 
@@ -165,5 +188,32 @@ class YamlReader {
   std::string file_;
   std::filesystem::path base_;
 };
+
+// YAML (or JSON) text parsed into a node; syntax errors become InputError with the line.
+inline YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
+                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+}
+
+// The text of an input file; missing files, folders and binary data are InputErrors.
+inline std::string read_input_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(file, "", "is a folder, not a model file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot open for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  std::string text = content.str();
+  if (text.find('\0') != std::string::npos)
+    throw InputError(file, "", "binary data, not a YAML/JSON model file");
+  return text;
+}
 
 }  // namespace floquet::detail

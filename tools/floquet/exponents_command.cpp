@@ -96,10 +96,8 @@ void print_json(const Model& model, const ExponentResult& r, double tolerance) {
   w.key("sum_exponents").value(r.sum_exponents);
   w.key("mean_trace").value(r.mean_trace);
   w.end_object();
-  w.key("warnings").begin_array();
-  for (const std::string& warning : r.warnings)
-    w.value(warning);
-  w.end_array();
+  w.key("warnings");
+  write_string_list(w, r.warnings);
   w.end_object();
   std::cout << w.str() << "\n";
 }

@@ -66,10 +66,8 @@ std::string factors_json(const Model& model, const FloquetFactors& f) {
   write_harmonic_terms(w, f.inverse_fit());
   w.end_object();
   w.key("fallback_logarithm").value(f.used_logarithm_fallback());
-  w.key("warnings").begin_array();
-  for (const std::string& warning : f.warnings())
-    w.value(warning);
-  w.end_array();
+  w.key("warnings");
+  write_string_list(w, f.warnings());
   w.end_object();
   return w.str() + "\n";
 }

@@ -44,10 +44,8 @@ std::string report_json(const NonlinearModel& model, const Linearization& r,
   w.key("A_fit_residual").value(r.A_fit_residual);
   w.key("B_fit_residual").value(r.B_fit_residual);
   w.key("aliasing_change").value(r.aliasing_change);
-  w.key("warnings").begin_array();
-  for (const std::string& warning : r.warnings)
-    w.value(warning);
-  w.end_array();
+  w.key("warnings");
+  write_string_list(w, r.warnings);
   w.end_object();
   return w.str() + "\n";
 }
@@ -94,15 +92,11 @@ Action add_linearize_command(CLI::App& app) {
     model.inputs = nonlinear.inputs;
     model.A = r.A;
     if (!nonlinear.inputs.empty()) model.B = r.B;
-    save_model(model, args->out);
-    if (!args->report.empty()) {
-      try {
-        write_file_atomically(args->report, report_json(nonlinear, r, *args));
-      } catch (...) {
-        std::filesystem::remove(args->out);  // both or neither
-        throw;
-      }
-    }
+    if (args->report.empty())
+      save_model(model, args->out);
+    else
+      write_files_atomically(args->out, format_model(model), args->report,
+                             report_json(nonlinear, r, *args));
     std::cout << "linearized " << (nonlinear.name.empty() ? args->model : nonlinear.name)
               << ": steady-state residual " << r.steady_state.residual << " after "
               << r.steady_state.newton_iterations << " Newton iterations, A fit residual "

@@ -133,10 +133,8 @@ std::string sidecar_json(const Model& model, const PlacementRequest& request,
   w.key("residual").value(r.gain_fit_residual);
   write_harmonic_terms(w, r.gain_fit);
   w.end_object();
-  w.key("warnings").begin_array();
-  for (const std::string& warning : r.warnings)
-    w.value(warning);
-  w.end_array();
+  w.key("warnings");
+  write_string_list(w, r.warnings);
   w.end_object();
   return w.str() + "\n";
 }
@@ -180,13 +178,8 @@ Action add_place_command(CLI::App& app) {
     std::filesystem::path json = csv;
     json.replace_extension(".json");
     if (json == csv) json += ".json";
-    write_file_atomically(csv, gain_csv(model, result));
-    try {
-      write_file_atomically(json, sidecar_json(model, request, result));
-    } catch (...) {
-      std::filesystem::remove(csv);  // both or neither
-      throw;
-    }
+    write_files_atomically(csv.string(), gain_csv(model, result), json.string(),
+                           sidecar_json(model, request, result));
     std::printf("placed %zu exponents on modes", request.exponents.size());
     for (int k : result.controlled_modes)
       std::printf(" %d", k);

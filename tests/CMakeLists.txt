@@ -26,7 +26,7 @@ target_compile_definitions(test_periodic PRIVATE
 gtest_discover_tests(test_periodic DISCOVERY_TIMEOUT 60)
 
 add_executable(test_cli tools/test_cli.cpp)
-target_link_libraries(test_cli PRIVATE GTest::gtest_main floquet_warnings)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"

@@ -56,17 +56,10 @@ double factorization_error(const PeriodicMatrix& A, const FloquetFactors& f) {
 // Largest distance of an exponent of a from the nearest of b, imaginary parts modulo Ω,
 // relative to max(max|b|, 1/P).
 double exponent_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double P) {
-  double worst = 0.0, scale = 1.0 / P;
+  double scale = 1.0 / P;
   for (Eigen::Index i = 0; i < b.size(); ++i)
     scale = std::max(scale, std::abs(b[i]));
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    double best = INFINITY;
-    for (Eigen::Index j = 0; j < b.size(); ++j)
-      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
-                                       std::remainder(a[i].imag() - b[j].imag(), 2 * pi / P)));
-    worst = std::max(worst, best);
-  }
-  return worst / scale;
+  return floquet::testing::largest_exponent_distance(a, b, P) / scale;
 }
 
 void expect_valid_factors(const PeriodicMatrix& A, FactorPeriodicity expected) {

@@ -139,15 +139,8 @@ TEST(Linearize, ForcedDampedDuffingAgreesWithPlainIntegrationAndTheNonlinearMap)
   // The exponents of the linear model equal ln(eig)/P of the nonlinear period map's Jacobian.
   const Eigen::VectorXcd linear = poincare_exponents(r.A).exponents;
   const Eigen::VectorXcd theta = linalg::eigenvalues(r.steady_state.monodromy);
-  for (Eigen::Index i = 0; i < theta.size(); ++i) {
-    const std::complex<double> mu = std::log(theta[i]) / s.period;
-    double best = INFINITY;
-    for (Eigen::Index j = 0; j < linear.size(); ++j)
-      best = std::min(
-          best, std::hypot(linear[j].real() - mu.real(),
-                           std::remainder(linear[j].imag() - mu.imag(), 2.0 * pi / s.period)));
-    EXPECT_LT(best, 1e-7) << "multiplier " << theta[i];
-  }
+  const Eigen::VectorXcd map_exponents = theta.array().log() / s.period;
+  EXPECT_LT(floquet::testing::largest_exponent_distance(map_exponents, linear, s.period), 1e-7);
   EXPECT_NEAR(linear[0].real() + linear[1].real(), -0.2, 1e-9);  // Liouville: the trace is −0.2
 }
 

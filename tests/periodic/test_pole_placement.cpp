@@ -31,15 +31,7 @@ Eigen::VectorXcd independent_closed_loop(const PeriodicMatrix& A, const Periodic
 }
 
 double largest_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double P) {
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    double best = INFINITY;
-    for (Eigen::Index j = 0; j < b.size(); ++j)
-      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
-                                       std::remainder(a[i].imag() - b[j].imag(), 2 * pi / P)));
-    worst = std::max(worst, best);
-  }
-  return worst;
+  return floquet::testing::largest_exponent_distance(a, b, P);
 }
 
 TEST(PolePlacement, TimeInvariantModelMatchesTheExactResult) {

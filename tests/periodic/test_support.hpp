@@ -1,11 +1,16 @@
 // Helpers shared by the periodic-layer tests.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 namespace floquet::testing {
 
@@ -38,6 +43,22 @@ inline std::vector<BadModelCase> bad_model_cases() {
     cases.push_back({parts[0], parts[1], parts[2]});
   }
   return cases;
+}
+
+// The largest distance from an exponent of `a` to the nearest exponent of `b` (1/s), with
+// imaginary parts compared modulo Ω = 2π/P (exponents are defined only modulo iΩ).
+inline double largest_exponent_distance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b,
+                                        double P) {
+  const double omega = 2.0 * std::numbers::pi / P;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    double best = INFINITY;
+    for (Eigen::Index j = 0; j < b.size(); ++j)
+      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
+                                       std::remainder(a[i].imag() - b[j].imag(), omega)));
+    worst = std::max(worst, best);
+  }
+  return worst;
 }
 
 // A fresh empty folder under the system temporary folder, removed by the destructor.

@@ -1,4 +1,6 @@
+add_subdirectory(common)
 add_subdirectory(floquet)
+add_subdirectory(aqua)
 if(FLOQUET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

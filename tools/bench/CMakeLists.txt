@@ -5,3 +5,6 @@ target_link_libraries(bench_monodromy PRIVATE floquet::periodic floquet_warnings
 target_compile_definitions(bench_monodromy PRIVATE
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
   FLOQUET_SCIPY_BASELINE="${CMAKE_CURRENT_SOURCE_DIR}/scipy_npass.py")
+
+add_executable(bench_aqua_simulate bench_aqua_simulate.cpp)
+target_link_libraries(bench_aqua_simulate PRIVATE floquet::vehicle floquet_warnings)

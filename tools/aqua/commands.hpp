@@ -1,0 +1,46 @@
+// Subcommands of the aqua CLI (the Aqua vehicle model). Each registers its options on the app and
+// returns the action to run after parsing; actions return the exit code (0 ok, 1 numerical
+// failure, 2 bad input).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "aqua/params.hpp"
+#include "aqua/single_paddle.hpp"
+
+namespace aqua::cli {
+
+using Action = std::function<int()>;
+
+// `aqua simulate [--params FILE] (--amplitude-deg A --period P [--offset-deg L…] | --force F)
+//  [--duration T] [--out traj.csv] [--json] …`
+Action add_simulate_command(CLI::App& app);
+// `aqua thrust --amplitude-deg A --period P [--speed U] [--json]`
+Action add_thrust_command(CLI::App& app);
+// `aqua reverse --force Fx,Fy,Fz,Mx,My,Mz [--speed U] [--json] [--allow-fallback]`
+Action add_reverse_command(CLI::App& app);
+// `aqua validate [--params FILE] [--json]`: Tables 2-1 and 2-2 of the thesis against the model.
+Action add_validate_command(CLI::App& app);
+
+// Shared option handling.
+struct ModelOptions {
+  std::string params;
+  std::string paddle_model = "fast";  // fast | elements
+  std::string motor = "pd";           // pd | ideal
+};
+void add_model_options(CLI::App& command, ModelOptions& options);
+VehicleParameters load(const ModelOptions& options);
+PaddleModelOptions paddle_options(const ModelOptions& options);
+MotorModel motor_model(const ModelOptions& options);
+
+// "a,b,c" or repeated values → numbers; throws floquet::InputError naming the option.
+std::vector<double> parse_list(const std::vector<std::string>& items, const std::string& option);
+
+constexpr double degrees = 3.141592653589793 / 180.0;
+
+}  // namespace aqua::cli

@@ -1,0 +1,200 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include "aqua/allocation.hpp"
+#include "aqua/simulator.hpp"
+#include "commands.hpp"
+#include "floquet/atomic_file.hpp"
+#include "floquet/errors.hpp"
+#include "json_writer.hpp"
+
+namespace aqua::cli {
+namespace {
+
+struct SimulateArguments {
+  ModelOptions model;
+  double amplitude_deg = std::numeric_limits<double>::quiet_NaN();
+  double period = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> offsets_deg;
+  std::vector<std::string> force;
+  double update_interval = 0.0;
+  double duration = 30.0;
+  double output_interval = 0.01;
+  double initial_speed = 0.0;
+  double current_speed = 0.0, current_direction_deg = 0.0, current_start = 0.0;
+  double current_end = std::numeric_limits<double>::infinity();
+  double relative_tolerance = 1e-7;
+  std::string out;
+  bool json = false;
+};
+
+void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v, int n) {
+  w.key(key).inline_array(v, static_cast<std::size_t>(n));
+}
+
+int run(const SimulateArguments& a, const CLI::App& command) {
+  using floquet::InputError;
+  const VehicleParameters parameters = load(a.model);
+  const bool gait_mode = command.count("--amplitude-deg") > 0 || command.count("--period") > 0;
+  const bool force_mode = !a.force.empty();
+  if (gait_mode == force_mode)
+    throw InputError("", "--amplitude-deg/--period/--force",
+                     "give either --amplitude-deg and --period, or --force");
+  SimulationOptions options;
+  options.duration = a.duration;
+  options.output_interval = a.output_interval;
+  options.paddle = paddle_options(a.model);
+
+  options.motor = motor_model(a.model);
+  options.relative_tolerance = a.relative_tolerance;
+  options.absolute_tolerance = a.relative_tolerance * 1e-2;
+  options.current.speed = a.current_speed;
+  options.current.direction = a.current_direction_deg * degrees;
+  options.current.start = a.current_start;
+  options.current.end = a.current_end;
+  if (!std::isfinite(a.current_speed) || a.current_speed < 0.0)
+    throw InputError("", "--current-speed", "must be >= 0 (m/s)");
+  InitialConditions initial;
+  if (!std::isfinite(a.initial_speed)) throw InputError("", "--initial-speed", "must be finite");
+  initial.nu[0] = a.initial_speed;
+
+  SimulationResult result;
+  std::string description;
+  if (gait_mode) {
+    if (command.count("--amplitude-deg") == 0 || command.count("--period") == 0)
+      throw InputError("", "--amplitude-deg/--period", "give both");
+    if (!std::isfinite(a.amplitude_deg) || a.amplitude_deg < 0.0)
+      throw InputError("", "--amplitude-deg", "must be >= 0 (full sweep, degrees)");
+    std::array<double, paddle_count> offsets;
+    offsets.fill(90.0 * degrees);
+    if (!a.offsets_deg.empty()) {
+      const std::vector<double> v = parse_list(a.offsets_deg, "--offset-deg");
+      if (v.size() != 1 && v.size() != paddle_count)
+        throw InputError("", "--offset-deg",
+                         "give one offset for all paddles or six (front_left, front_right, "
+                         "middle_left, middle_right, back_left, back_right), got " +
+                             std::to_string(v.size()));
+      for (int i = 0; i < paddle_count; ++i)
+        offsets[i] = v[v.size() == 1 ? 0 : i] * degrees;
+    }
+    const Gait gait = symmetric_gait(parameters, a.amplitude_deg * degrees, a.period, offsets);
+    result = simulate(parameters, gait, initial, options);
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "paddle motion A = %.4g deg, P = %.4g s", a.amplitude_deg,
+                  a.period);
+    description = buffer;
+  } else {
+    const std::vector<double> f = parse_list(a.force, "--force");
+    if (f.size() != 6)
+      throw InputError("", "--force", "expected six values Fx,Fy,Fz,Mx,My,Mz (N, N m)");
+    const Vector6 force = Eigen::Map<const Vector6>(f.data());
+    const ReverseSolution at_start = reverse_model(parameters, force, a.initial_speed);
+    if (at_start.any_fallback)
+      for (const PaddleMotion& m : at_start.paddles)
+        if (m.status == PaddleMotionStatus::fallback)
+          throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);
+    CommandSchedule schedule;
+    schedule.interval = a.update_interval > 0.0 ? a.update_interval : parameters.gait.P0;
+    schedule.update = [&](double, const VehicleState& x) {
+      return reverse_model(parameters, force, x[6]).gait(parameters);
+    };
+    result = simulate(parameters, schedule, initial, options);
+    description = "force command through the reverse model, updated every " +
+                  std::to_string(schedule.interval) + " s";
+  }
+  if (!a.out.empty()) floquet::write_file_atomically(a.out, trajectory_csv(result));
+
+  const MotionSummary& s = result.summary;
+  const TrajectorySample& last = result.samples.back();
+  if (a.json) {
+    floquet::cli::JsonWriter w;
+    w.begin_object();
+    w.key("params").value(parameters.source);
+    w.key("duration").value(a.duration);
+    w.key("mean_speed").value(s.mean_speed);
+    w.key("window_start").value(s.window_start);
+    w.key("window_end").value(s.window_end);
+    w.key("periods").value(s.periods);
+    w.key("period").value(s.period);
+    w.key("speed_drift").value(s.speed_drift);
+    write_vector(w, "mean_velocity", s.mean_velocity.data(), 6);
+    write_vector(w, "velocity_amplitude", s.velocity_amplitude.data(), 6);
+    write_vector(w, "angle_amplitude", s.angle_amplitude.data(), 3);
+    write_vector(w, "mean_force", s.mean_force.data(), 6);
+    write_vector(w, "final_eta", last.x.data(), 6);
+    write_vector(w, "final_nu", last.x.data() + 6, 6);
+    w.key("max_tip_deflection").value(s.max_tip_deflection);
+    w.key("steps").value(result.steps);
+    w.key("evaluations").value(result.evaluations);
+    w.key("rows").value(static_cast<long long>(result.samples.size()));
+    w.key("out").value(a.out);
+    w.end_object();
+    std::cout << w.str() << "\n";
+    return 0;
+  }
+  std::printf("aqua simulate: %.6g s, %s (parameters: %s)\n", a.duration, description.c_str(),
+              parameters.source.c_str());
+  std::printf(
+      "mean steady speed: %.6f m/s (surge averaged over %d whole periods of %.4g s, "
+      "t = %.4g-%.4g s; drift %.2e m/s)\n",
+      s.mean_speed, s.periods, s.period, s.window_start, s.window_end, s.speed_drift);
+  std::printf("oscillation amplitudes at steady state (half peak-to-peak):\n");
+  std::printf("  u %.3e  v %.3e  w %.3e m/s;  p %.3e  q %.3e  r %.3e rad/s\n",
+              s.velocity_amplitude[0], s.velocity_amplitude[1], s.velocity_amplitude[2],
+              s.velocity_amplitude[3], s.velocity_amplitude[4], s.velocity_amplitude[5]);
+  std::printf("  roll %.3e  pitch %.3e  yaw %.3e deg\n", s.angle_amplitude[0] / degrees,
+              s.angle_amplitude[1] / degrees, s.angle_amplitude[2] / degrees);
+  std::printf("final position X %.4f  Y %.4f  Z %.4f m; roll %.4f  pitch %.4f  yaw %.4f deg\n",
+              last.x[0], last.x[1], last.x[2], last.x[3] / degrees, last.x[4] / degrees,
+              last.x[5] / degrees);
+  std::printf("integrator: %lld steps, %lld model evaluations; largest tip deflection %.3f deg\n",
+              result.steps, result.evaluations, s.max_tip_deflection / degrees);
+  if (!a.out.empty())
+    std::printf("trajectory: %s (%zu rows)\n", a.out.c_str(), result.samples.size());
+  return 0;
+}
+
+}  // namespace
+
+Action add_simulate_command(CLI::App& app) {
+  auto arguments = std::make_shared<SimulateArguments>();
+  CLI::App* command =
+      app.add_subcommand("simulate", "simulate the vehicle from paddle motion or a force command");
+  SimulateArguments& a = *arguments;
+  add_model_options(*command, a.model);
+  command->add_option("--amplitude-deg", a.amplitude_deg, "full sweep A of every paddle (degrees)");
+  command->add_option("--period", a.period, "paddle period P (s)");
+  command
+      ->add_option("--offset-deg", a.offsets_deg,
+                   "offset lambda (degrees): one for all paddles or six (front_left, "
+                   "front_right, middle_left, middle_right, back_left, back_right); "
+                   "90 = straight ahead (default)")
+      ->delimiter(',');
+  command
+      ->add_option("--force", a.force,
+                   "Fx,Fy,Fz,Mx,My,Mz (N, N m): command through the reverse model instead of "
+                   "paddle motion")
+      ->delimiter(',');
+  command->add_option("--update-interval", a.update_interval,
+                      "reverse-model update interval for --force (s; default P0)");
+  command->add_option("--duration", a.duration, "simulated time (s)")->capture_default_str();
+  command->add_option("--output-interval", a.output_interval, "trajectory sample spacing (s)")
+      ->capture_default_str();
+  command->add_option("--initial-speed", a.initial_speed, "initial surge speed (m/s)");
+  command->add_option("--current-speed", a.current_speed, "steady current speed (m/s)");
+  command->add_option("--current-direction-deg", a.current_direction_deg,
+                      "direction the current flows towards, from X towards Y (degrees)");
+  command->add_option("--current-start", a.current_start, "current starts (s)");
+  command->add_option("--current-end", a.current_end, "current stops (s)");
+  command->add_option("--rtol", a.relative_tolerance, "integrator relative tolerance")
+      ->capture_default_str();
+  command->add_option("--out", a.out,
+                      "trajectory CSV (t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r, paddle angles, forces)");
+  command->add_flag("--json", a.json, "machine-readable summary on standard output");
+  return [arguments, command] { return run(*arguments, *command); };
+}
+
+}  // namespace aqua::cli

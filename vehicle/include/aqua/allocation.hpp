@@ -1,0 +1,71 @@
+// The reverse model (thesis §2.5): body force/moment command → per-paddle thrust and offset
+// (minimum-norm allocation, 2.25–2.27) → amplitude and period (the constrained minimisation 2.30
+// under the speed-corrected thrust law 2.29, solved numerically).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "aqua/body.hpp"
+#include "aqua/gait.hpp"
+#include "aqua/params.hpp"
+
+namespace aqua {
+
+using PaddleForces = Eigen::Matrix<double, 12, 1>;  // (f_x1 … f_x6, f_z1 … f_z6) (N)
+
+// A of (2.25): f = A f_p for forces f_p applied at the hips (row 2, F_y, is zero: the paddles
+// cannot push sideways).
+Eigen::Matrix<double, 6, 12> allocation_matrix(const VehicleParameters& parameters);
+
+struct ForceAllocation {
+  Vector6 command = Vector6::Zero();  // f of (2.26): F_y turned into yaw, M_z + k F_y (N, N m)
+  PaddleForces paddle_forces = PaddleForces::Zero();  // minimum-norm f_p with A f_p = command
+  Vector6 achieved = Vector6::Zero();                 // A f_p
+  double residual = 0.0;  // ‖A f_p − command‖ / max(1, ‖command‖)
+};
+
+// Minimum-norm allocation (H = I in 2.25) after the lateral-force conversion (2.26). Throws
+// floquet::InputError for non-finite forces.
+ForceAllocation allocate_forces(const VehicleParameters& parameters, const Vector6& force);
+
+enum class PaddleMotionStatus {
+  optimal,   // interior minimiser of (2.30)
+  at_limit,  // the minimiser lies on an amplitude or period limit
+  idle,      // no thrust requested: the paddle is held still
+  fallback   // no (A, P) within the limits produces the thrust: (A₀, P₀) returned
+};
+const char* to_string(PaddleMotionStatus status);
+
+struct PaddleMotion {
+  double thrust = 0.0;          // requested T (N)
+  double offset = 0.0;          // λ = atan2(f_x, f_z) (rad)
+  double axial_speed = 0.0;     // the hip's speed along the thrust line used in (2.29) (m/s)
+  double amplitude = 0.0;       // A, full sweep (rad)
+  double period = 0.0;          // P (s)
+  double mass_flow_rate = 0.0;  // ρ A_f v_in at (A, P) (kg/s)
+  bool in_fit_range = false;    // within the 0.75–2.35 kg/s where (2.21) was fitted
+  PaddleMotionStatus status = PaddleMotionStatus::optimal;
+  std::string reason;  // for fallback: why no solution exists
+};
+
+// (A, P) minimising W_A (A − A₀)² + W_P (P − P₀)² subject to T = K1 ρ A_f (v_in − u) + K2 and the
+// parameters' limits. Throws floquet::InputError for a negative or non-finite thrust or speed.
+PaddleMotion solve_paddle_motion(const VehicleParameters& parameters, double thrust,
+                                 double axial_speed);
+
+struct ReverseSolution {
+  ForceAllocation allocation;
+  std::array<PaddleMotion, paddle_count> paddles{};
+  bool any_fallback = false;
+  // The commands (phases from the parameters' gait).
+  Gait gait(const VehicleParameters& parameters) const;
+};
+
+// The whole reverse model at surge speed U (m/s): paddle i sees U sin λ_i along its thrust line.
+ReverseSolution reverse_model(const VehicleParameters& parameters, const Vector6& force,
+                              double surge_speed);
+
+}  // namespace aqua

@@ -1,0 +1,47 @@
+// One paddle on a fixed hip (the thesis's stagnant-water thrust rig of §2.4.1, or a towed hip):
+// the periodic steady state of the motor loop and the thrust it produces.
+#pragma once
+
+#include <vector>
+
+#include "aqua/paddle.hpp"
+#include "aqua/params.hpp"
+
+namespace aqua {
+
+enum class MotorModel {
+  pd_loop,  // the motor PD loop of §2.4.2 sets the actual motion (the default)
+  ideal     // the paddle follows the commanded motion exactly
+};
+
+struct SinglePaddleOptions {
+  PaddleModelOptions model;
+  MotorModel motor = MotorModel::pd_loop;
+  int samples_per_period = 256;       // uniform samples for means (spectrally accurate)
+  double shooting_tolerance = 1e-11;  // on |θ(P) − θ(0)| (rad)
+  double relative_tolerance = 1e-10;  // of the Dormand–Prince 5(4) integrator
+  double absolute_tolerance = 1e-12;
+};
+
+struct SinglePaddleThrust {
+  double mean_thrust = 0.0;                   // time average over one period at steady state (N)
+  double mean_side_force = 0.0;               // (N), 0 for a symmetric stroke
+  double max_thrust = 0.0, min_thrust = 0.0;  // instantaneous extremes (N)
+  double achieved_amplitude = 0.0;            // actual full sweep (rad); the command under `ideal`
+  double max_motor_torque = 0.0;              // (N m)
+  double max_tip_deflection = 0.0;            // (rad)
+  double mass_flow_rate = 0.0;  // ρ A_f v_in of (2.19)–(2.20) at the commanded A, P (kg/s)
+  int shooting_iterations = 0;
+  std::vector<double> time;    // one steady period, samples_per_period points from 0 (s)
+  std::vector<double> thrust;  // instantaneous thrust (N)
+  std::vector<double> angle;   // paddle angle γ relative to the thrust line (rad)
+};
+
+// Commanded γ_d = (A/2) sin(2πt/P) on a hip held fixed in water moving at `speed` (m/s) towards
+// the paddle along the thrust line (0: stagnant water). amplitude A (rad, full sweep) and period
+// P (s) must be positive; throws floquet::InputError otherwise.
+SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, double amplitude,
+                                        double period, double speed,
+                                        const SinglePaddleOptions& options = {});
+
+}  // namespace aqua

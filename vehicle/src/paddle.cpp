@@ -1,0 +1,256 @@
+#include "aqua/paddle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "floquet/errors.hpp"
+
+namespace aqua {
+
+void gauss_legendre(int n, double a, double b, std::vector<double>& nodes,
+                    std::vector<double>& weights) {
+  nodes.assign(n, 0.0);
+  weights.assign(n, 0.0);
+  // Newton's method on P_n from the Chebyshev-like initial guesses; P_n by the three-term
+  // recurrence, P_n' from the derivative identity.
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+    double dp = 1.0;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      double p0 = 1.0, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0);
+      const double step = p1 / dp;
+      z -= step;
+      if (std::abs(step) < 1e-16) break;
+    }
+    const double w = 2.0 / ((1.0 - z * z) * dp * dp);
+    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    nodes[i] = mid - half * z;
+    nodes[n - 1 - i] = mid + half * z;
+    weights[i] = weights[n - 1 - i] = half * w;
+  }
+}
+
+PaddleModel::PaddleModel(const PaddleParameters& paddle, double rho,
+                         const PaddleModelOptions& options)
+    : paddle_(paddle), options_(options) {
+  if (!(paddle.length > 0.0) || !(paddle.w1 > 0.0) || !(paddle.w2 > 0.0) || paddle.n_elements < 1 ||
+      paddle.n_rigid < 0 || paddle.n_rigid > paddle.n_elements || !(rho > 0.0))
+    throw floquet::InputError("", "paddle", "invalid paddle geometry");
+  if (options.flexible_passes < 1) throw floquet::InputError("", "flexible_passes", "must be >= 1");
+  const double l = paddle.length;
+  const double strip = l / paddle.n_elements;
+  const auto width = [&](double x) { return paddle.w1 + (paddle.w2 - paddle.w1) * x / l; };
+  x_rigid_end_ = strip * paddle.n_rigid;
+  if (options.quadrature == PaddleQuadrature::gauss_legendre && paddle.n_rigid > 0) {
+    if (options.gauss_points < 1 || options.gauss_points > 200)
+      throw floquet::InputError("", "gauss_points", "must be between 1 and 200");
+    std::vector<double> nodes, weights;
+    gauss_legendre(options.gauss_points, 0.0, x_rigid_end_, nodes, weights);
+    for (std::size_t j = 0; j < nodes.size(); ++j)
+      stations_.push_back({nodes[j], 0.5 * rho * width(nodes[j]) * weights[j], false});
+  } else {
+    for (int k = 0; k < paddle.n_rigid; ++k) {
+      const double x = (k + 0.5) * strip;
+      stations_.push_back({x, 0.5 * rho * width(x) * strip, false});
+    }
+  }
+  first_flexible_ = stations_.size();
+  for (int k = paddle.n_rigid; k < paddle.n_elements; ++k) {
+    const double x = (k + 0.5) * strip;
+    stations_.push_back({x, 0.5 * rho * width(x) * strip, true});
+  }
+}
+
+double PaddleModel::inflow_velocity(double period) const {
+  const PaddleParameters& p = paddle_;
+  const double reference = 0.5;  // s; (2.20) is ∝ 1/P, so n = 1 gives (2.20) for any reference
+  return p.inflow_factor * 4.0 * p.length * (p.w1 + 2.0 * p.w2) /
+         (3.0 * reference * (p.w1 + p.w2)) * std::pow(reference / period, p.inflow_period_exponent);
+}
+
+namespace {
+
+// Force of one strip, F = ½ρS [2 C_Lmax U a n + (C_Dmax − 2 C_Lmax) a² W / U] with a = W·n: the
+// lift C_Lmax sin 2α ⊥ W towards the pressure side plus the drag C_Dmax sin²α ∥ W, written so
+// that it is smooth in W (no sign switch when the flow crosses the plate).
+struct StripForce {
+  double fx = 0.0, fz = 0.0;    // N
+  double dfx = 0.0, dfz = 0.0;  // derivative along the direction e given (N per m/s)
+};
+
+inline StripForce strip_force(double c, double CL, double CD, double wx, double wz, double nx,
+                              double nz, double ex, double ez) {
+  StripForce s;
+  const double U2 = wx * wx + wz * wz;
+  if (!(U2 > 1e-300)) return s;
+  const double U = std::sqrt(U2);
+  const double inverse_U = 1.0 / U;
+  const double a = wx * nx + wz * nz;
+  const double lift = 2.0 * CL * U * a;
+  const double k = (CD - 2.0 * CL) * a * a * inverse_U;
+  s.fx = c * (lift * nx + k * wx);
+  s.fz = c * (lift * nz + k * wz);
+  const double we = wx * ex + wz * ez;  // W·e
+  const double ne = nx * ex + nz * ez;  // n·e
+  const double dlift = 2.0 * CL * (a * we * inverse_U + U * ne);
+  const double dk = (CD - 2.0 * CL) * a * inverse_U * (2.0 * ne - a * we * inverse_U * inverse_U);
+  s.dfx = c * (dlift * nx + k * ex + dk * wx);
+  s.dfz = c * (dlift * nz + k * ez + dk * wz);
+  return s;
+}
+
+}  // namespace
+
+PaddleLoad PaddleModel::load(double offset, double angle, double angle_rate,
+                             const PaddleFlow& flow) const {
+  return load(Angles{std::sin(offset), std::cos(offset), std::sin(angle), std::cos(angle)},
+              angle_rate, flow);
+}
+
+PaddleLoad PaddleModel::load(const Angles& angles, double angle_rate,
+                             const PaddleFlow& flow) const {
+  const double CL = paddle_.CLmax, CD = paddle_.CDmax;
+  const double sl = angles.sin_offset, cl = angles.cos_offset;
+  const double st = angles.sin_angle, ct = angles.cos_angle;
+  const double dx = -st, dz = -ct;  // hip → tip
+  const double nx = -ct, nz = st;  // ∂d/∂θ: the rigid line's normal, bending positive along it
+  // Water velocity relative to the hip: inflow along −t̂ minus the hip's own velocity.
+  const double hx = -flow.inflow * sl - flow.hip_velocity[0];
+  const double hz = -flow.inflow * cl - flow.hip_velocity[1];
+  const double omega = flow.body_pitch_rate + angle_rate;
+
+  PaddleLoad out;
+  double fx = 0.0, fz = 0.0, moment = 0.0, dfx = 0.0, dfz = 0.0, dmoment = 0.0;
+  const auto strip = [&](const Station& station, double px, double pz) {
+    // Strip at ρ = x d from the hip; rotation at rate Ω moves it by Ω (ρz, −ρx), so the water
+    // passes it at W = h − Ω (ρz, −ρx) and ∂W/∂θ̇ = (−ρz, ρx).
+    const double rx = station.x * dx, rz = station.x * dz;
+    const double wx = hx - omega * rz, wz = hz + omega * rx;
+    return strip_force(station.half_rho_area, CL, CD, wx, wz, px, pz, -rz, rx);
+  };
+  const auto add = [&](const Station& station, const StripForce& f) {
+    const double rx = station.x * dx, rz = station.x * dz;
+    fx += f.fx, fz += f.fz, moment += rz * f.fx - rx * f.fz;
+    dfx += f.dfx, dfz += f.dfz, dmoment += rz * f.dfx - rx * f.dfz;
+  };
+  for (std::size_t k = 0; k < first_flexible_; ++k)
+    add(stations_[k], strip(stations_[k], nx, nz));
+
+  const std::size_t flexible = stations_.size() - first_flexible_;
+  const int passes = flexible > 0 ? options_.flexible_passes : 0;
+  double small[2][128];
+  std::vector<double> large[2];
+  double* H = small[0];  // normal loads of the previous pass
+  double* zeta = small[1];
+  if (flexible > 128) {
+    large[0].assign(flexible, 0.0), large[1].assign(flexible, 0.0);
+    H = large[0].data(), zeta = large[1].data();
+  }
+  for (int pass = 0; pass < passes; ++pass) {
+    const bool last = pass + 1 == passes;
+    if (pass > 0) {
+      // Slope of the cantilever clamped at x₉₀ under the outboard normal loads of the previous
+      // pass, EI y'' = Σ_{n outboard} H_n (x_n − x) (erratum 1).
+      const double x0 = x_rigid_end_;
+      for (std::size_t i = 0; i < flexible; ++i) {
+        const double xi = stations_[first_flexible_ + i].x;
+        double slope = 0.0;
+        for (std::size_t j = 0; j < flexible; ++j) {
+          const double xn = stations_[first_flexible_ + j].x;
+          const double reach = std::min(xi, xn);
+          slope += H[j] * 0.5 * ((xn - x0) * (xn - x0) - (xn - reach) * (xn - reach));
+        }
+        zeta[i] = slope / paddle_.EI;
+      }
+    }
+    for (std::size_t j = 0; j < flexible; ++j) {
+      const Station& station = stations_[first_flexible_ + j];
+      double px = nx, pz = nz;
+      if (pass > 0) {
+        // The strip's normal turned by ζ; ζ is tiny (< 1°), where these series are exact to
+        // rounding and much cheaper than sin/cos.
+        const double z = zeta[j];
+        double cz, sz;
+        if (std::abs(z) < 1e-2) {
+          const double z2 = z * z;
+          cz = 1.0 - z2 * (0.5 - z2 * (1.0 / 24 - z2 / 720));
+          sz = z * (1.0 - z2 * (1.0 / 6 - z2 * (1.0 / 120 - z2 / 5040)));
+        } else {
+          cz = std::cos(z), sz = std::sin(z);
+        }
+        px = -(ct * cz - st * sz), pz = st * cz + ct * sz;
+        if (last) out.tip_deflection = std::max(out.tip_deflection, std::abs(z));
+      }
+      if (last) {
+        const StripForce f = strip(station, px, pz);
+        add(station, f);
+      } else {
+        // An earlier pass only needs the normal load (for the bending), not the derivatives.
+        const double rx = station.x * dx, rz = station.x * dz;
+        const double wx = hx - omega * rz, wz = hz + omega * rx;
+        const double U2 = wx * wx + wz * wz;
+        if (U2 > 1e-300) {
+          const double U = std::sqrt(U2);
+          const double a = wx * px + wz * pz;
+          const double lift = 2.0 * CL * U * a, k = (CD - 2.0 * CL) * a * a / U;
+          H[j] = station.half_rho_area * ((lift * px + k * wx) * nx + (lift * pz + k * wz) * nz);
+        } else {
+          H[j] = 0.0;
+        }
+      }
+    }
+  }
+  out.force = {fx, fz};
+  out.hip_moment = moment;
+  out.force_rate_derivative = {dfx, dfz};
+  out.hip_moment_rate_derivative = dmoment;
+  out.thrust = fx * sl + fz * cl;
+  out.side_force = fx * cl - fz * sl;
+  return out;
+}
+
+MotorSolution PaddleModel::solve_motor(double offset, double angle, double commanded_angle,
+                                       double commanded_rate, const PaddleFlow& flow) const {
+  const double kd = paddle_.motor_kd, kp = paddle_.motor_kp;
+  const double drive = kd * commanded_rate + kp * (commanded_angle - angle);
+  // g(θ̇) = drive − k_d θ̇ + M(θ̇) = 0 with g' = −k_d + M' < 0 (the water resists the stroke);
+  // |M'| ≪ k_d, so Newton's method from the unloaded rate takes two evaluations. The last, tiny
+  // step (|δ| ≤ 1e-5) is applied to the load to first order, leaving an O(δ²) ≈ 1e-12 error.
+  MotorSolution s;
+  const Angles angles{std::sin(offset), std::cos(offset), std::sin(angle), std::cos(angle)};
+  double rate = drive / kd;
+  for (int iteration = 1; iteration <= 60; ++iteration) {
+    s.load = load(angles, rate, flow);
+    const double g = drive - kd * rate + s.load.hip_moment;
+    double slope = -kd + s.load.hip_moment_rate_derivative;
+    if (!(slope < -0.05 * kd)) slope = -kd;  // keep the step bounded if M' were ever positive
+    const double step = -g / slope;
+    s.iterations = iteration;
+    if (!std::isfinite(step))
+      throw floquet::NumericalError("paddle motor loop: non-finite paddle rate");
+    if (std::abs(step) <= 1e-5 * (1.0 + std::abs(rate))) {
+      rate += step;
+      PaddleLoad& l = s.load;
+      l.force += step * l.force_rate_derivative;
+      l.hip_moment += step * l.hip_moment_rate_derivative;
+      const double sl = angles.sin_offset, cl = angles.cos_offset;
+      l.thrust = l.force[0] * sl + l.force[1] * cl;
+      l.side_force = l.force[0] * cl - l.force[1] * sl;
+      s.rate = rate;
+      s.torque = kd * (commanded_rate - rate) + kp * (commanded_angle - angle);
+      return s;
+    }
+    rate += step;
+  }
+  throw floquet::NumericalError("paddle motor loop: Newton's method did not converge in 60 steps");
+}
+
+}  // namespace aqua

@@ -1,0 +1,118 @@
+#include "aqua/vehicle_dynamics.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "floquet/errors.hpp"
+
+namespace aqua {
+
+VehicleDynamics::VehicleDynamics(const VehicleParameters& parameters,
+                                 const PaddleModelOptions& paddle_options, MotorModel motor,
+                                 Current current)
+    : parameters_(parameters),
+      model_(parameters.paddle, parameters.rho, paddle_options),
+      motor_(motor),
+      current_(current) {
+  validate(parameters_);
+  if (!std::isfinite(current.speed) || current.speed < 0.0 || !std::isfinite(current.direction) ||
+      !std::isfinite(current.start) || std::isnan(current.end) || current.end < current.start)
+    throw floquet::InputError("", "current",
+                              "speed must be >= 0 and finite, the window start <= end");
+}
+
+void VehicleDynamics::set_gait(const Gait& gait, double t0) {
+  check_gait(parameters_, gait);
+  gait_ = gait;
+  gait_start_ = t0;
+  for (int i = 0; i < paddle_count; ++i)
+    inflow_[i] = gait[i].amplitude > 0.0 ? model_.inflow_velocity(gait[i].period) : 0.0;
+}
+
+double VehicleDynamics::commanded_angle(int i, double t) const {
+  const PaddleCommand& c = gait_[i];
+  const double phase = 2.0 * std::numbers::pi * (t - gait_start_) / c.period + c.phase;
+  return c.offset + 0.5 * c.amplitude * std::sin(phase);
+}
+
+double VehicleDynamics::commanded_rate(int i, double t) const {
+  const PaddleCommand& c = gait_[i];
+  const double omega = 2.0 * std::numbers::pi / c.period;
+  return 0.5 * c.amplitude * omega * std::cos(omega * (t - gait_start_) + c.phase);
+}
+
+void VehicleDynamics::operator()(const VehicleState& x, VehicleState& dxdt, double t) const {
+  evaluate(x, t, &dxdt);
+}
+
+VehicleEvaluation VehicleDynamics::evaluate(const VehicleState& x, double t,
+                                            VehicleState* dxdt) const {
+  ++evaluations_;
+  Vector6 eta, nu;
+  for (int k = 0; k < 6; ++k)
+    eta[k] = x[k], nu[k] = x[6 + k];
+  VehicleEvaluation e;
+  const Eigen::Matrix3d R = linear_velocity_transform(eta[3], eta[4], eta[5]);
+  Eigen::Vector3d current_body = Eigen::Vector3d::Zero();
+  if (current_override_.value_or(current_.active(t)) && current_.speed != 0.0)
+    current_body =
+        R.transpose() * Eigen::Vector3d(current_.speed * std::cos(current_.direction),
+                                        current_.speed * std::sin(current_.direction), 0.0);
+  e.relative_velocity = nu;
+  e.relative_velocity.head<3>() -= current_body;
+  const Eigen::Vector3d v = e.relative_velocity.head<3>();
+  const Eigen::Vector3d w = nu.tail<3>();
+
+  for (int i = 0; i < paddle_count; ++i) {
+    const Eigen::Vector3d& hip = parameters_.hips[i];
+    const Eigen::Vector3d hip_velocity = v + w.cross(hip);
+    PaddleFlow flow;
+    flow.hip_velocity = {(1.0 - parameters_.paddle.wake_fraction) * hip_velocity[0],
+                         hip_velocity[2]};
+    flow.body_pitch_rate = w[1];
+    flow.inflow = inflow_[i];
+    const double angle = x[12 + i];
+    const double offset = gait_[i].offset;
+    if (motor_ == MotorModel::pd_loop) {
+      const MotorSolution s =
+          model_.solve_motor(offset, angle, commanded_angle(i, t), commanded_rate(i, t), flow);
+      e.loads[i] = s.load;
+      e.paddle_rates[i] = s.rate;
+      e.motor_torques[i] = s.torque;
+    } else {
+      // The paddle follows the command exactly; the state θ only tracks it.
+      const double commanded = commanded_angle(i, t);
+      e.paddle_rates[i] = commanded_rate(i, t);
+      e.loads[i] = model_.load(offset, commanded, e.paddle_rates[i], flow);
+      e.motor_torques[i] = -e.loads[i].hip_moment;
+    }
+    const PaddleLoad& load = e.loads[i];
+    const Eigen::Vector3d force(load.force[0], 0.0, load.force[1]);
+    e.force.head<3>() += force;
+    // r × F at the hip plus the strips' moment about the hip, which the inertia-free paddle
+    // passes to the body through the motor (−τ = M_hydro).
+    e.force.tail<3>() += hip.cross(force);
+    e.force[4] += load.hip_moment;
+  }
+
+  if (dxdt != nullptr) {
+    const Vector6 eta_rate = kinematics(eta, nu);
+    const Vector6 nu_r_rate = body_acceleration(parameters_, eta, e.relative_velocity, e.force);
+    VehicleState& d = *dxdt;
+    for (int k = 0; k < 6; ++k)
+      d[k] = eta_rate[k], d[6 + k] = nu_r_rate[k];
+    // ν = ν_r + current in the body frame, whose body components turn with the body.
+    const Eigen::Vector3d turning = -w.cross(current_body);
+    for (int k = 0; k < 3; ++k)
+      d[6 + k] += turning[k];
+    for (int i = 0; i < paddle_count; ++i)
+      d[12 + i] = e.paddle_rates[i];
+    for (double value : d)
+      if (!std::isfinite(value))
+        throw floquet::NumericalError(
+            "vehicle model: non-finite state derivative at t = " + std::to_string(t) + " s");
+  }
+  return e;
+}
+
+}  // namespace aqua

@@ -33,3 +33,24 @@ target_compile_definitions(test_cli PRIVATE
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_cli floquet)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+
+add_executable(test_vehicle
+  vehicle/test_params.cpp
+  vehicle/test_body.cpp
+  vehicle/test_paddle.cpp
+  vehicle/test_reverse.cpp
+  vehicle/test_simulator.cpp)
+target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
+target_compile_definitions(test_vehicle PRIVATE
+  AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
+gtest_discover_tests(test_vehicle DISCOVERY_TIMEOUT 60)
+
+add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
+target_link_libraries(test_aqua_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
+target_compile_definitions(test_aqua_cli PRIVATE
+  AQUA_CLI="$<TARGET_FILE:aqua>"
+  AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle"
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(test_aqua_cli aqua)
+gtest_discover_tests(test_aqua_cli DISCOVERY_TIMEOUT 60)

@@ -32,7 +32,8 @@ int run(const ReverseArguments& a) {
     for (int i = 0; i < paddle_count; ++i)
       if (r.paddles[i].status == PaddleMotionStatus::fallback)
         throw InputError("", "--force",
-                         std::string("paddle ") + paddle_names[i] + ": " + r.paddles[i].reason +
+                         std::string("the paddles cannot produce this force: paddle ") +
+                             paddle_names[i] + ": " + r.paddles[i].reason +
                              " (--allow-fallback returns A0, P0 as the thesis does)");
   if (a.json) {
     floquet::cli::JsonWriter w;

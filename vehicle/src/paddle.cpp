@@ -223,7 +223,8 @@ MotorSolution PaddleModel::solve_motor(double offset, double angle, double comma
   const double drive = kd * commanded_rate + kp * (commanded_angle - angle);
   // g(θ̇) = drive − k_d θ̇ + M(θ̇) = 0 with g' = −k_d + M' < 0 (the water resists the stroke);
   // |M'| ≪ k_d, so Newton's method from the unloaded rate takes two evaluations. The last, tiny
-  // step (|δ| ≤ 1e-5) is applied to the load to first order, leaving an O(δ²) ≈ 1e-12 error.
+  // step (|δ| ≤ 1e-5) is applied to the load to first order; with the bending held fixed in the
+  // derivative this leaves a torque imbalance of ~1e-8 N m.
   MotorSolution s;
   const Angles angles{std::sin(offset), std::cos(offset), std::sin(angle), std::cos(angle)};
   double rate = drive / kd;

@@ -64,7 +64,7 @@ class PaddleModel {
   // Load at paddle angle θ (rad) and rate θ̇ (rad/s, relative to the body) for offset λ (rad).
   PaddleLoad load(double offset, double angle, double angle_rate, const PaddleFlow& flow) const;
 
-  // Solves the motor loop for θ̇ at angle θ, commanded θ_d and θ̇_d (relative error ~1e-12).
+  // Solves the motor loop for θ̇ at angle θ, commanded θ_d and θ̇_d (torque balance to ~1e-8 N m).
   // Throws floquet::NumericalError if Newton's method does not converge (it takes 2 steps).
   MotorSolution solve_motor(double offset, double angle, double commanded_angle,
                             double commanded_rate, const PaddleFlow& flow) const;

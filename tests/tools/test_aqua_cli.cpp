@@ -1,6 +1,5 @@
 // End-to-end tests of the aqua CLI: exit codes, JSON keys, no partial output on bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,44 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "../periodic/test_support.hpp"
+#include "cli_runner.hpp"
 
 namespace {
 
+using floquet::testing::CliRun;
+using floquet::testing::run_cli;
+using floquet::testing::slurp;
 using floquet::testing::TemporaryFolder;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 CliRun aqua_cli(const std::vector<std::string>& args) {
-  TemporaryFolder folder;
-  std::string command = quote(AQUA_CLI);
-  for (const auto& a : args)
-    command.append(" ").append(quote(a));
-  command.append(" >").append(quote((folder.path() / "out").string()));
-  command.append(" 2>").append(quote((folder.path() / "err").string())).append(" </dev/null");
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(folder.path() / "out");
-  r.err = slurp(folder.path() / "err");
-  return r;
+  return run_cli(AQUA_CLI, args);
 }
 
 double json_number(const std::string& json, const std::string& key) {

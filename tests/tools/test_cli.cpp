@@ -1,6 +1,5 @@
 // End-to-end tests of the floquet CLI: exit codes, messages and output formats.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -10,48 +9,20 @@
 #include <sstream>
 #include <string>
 
-#include "../periodic/test_support.hpp"
+#include "cli_runner.hpp"
 
 namespace {
 
 using floquet::testing::bad_model_cases;
 using floquet::testing::bad_models_dir;
+using floquet::testing::CliRun;
 using floquet::testing::examples_dir;
+using floquet::testing::run_cli;
+using floquet::testing::slurp;
 using floquet::testing::TemporaryFolder;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 CliRun floquet_cli(const std::vector<std::string>& args) {
-  TemporaryFolder folder;
-  std::string command = quote(FLOQUET_CLI);
-  // append() rather than chained operator+: GCC 12 reports a false -Wrestrict on the latter.
-  for (const auto& a : args)
-    command.append(" ").append(quote(a));
-  command.append(" >").append(quote((folder.path() / "out").string()));
-  command.append(" 2>").append(quote((folder.path() / "err").string())).append(" </dev/null");
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(folder.path() / "out");
-  r.err = slurp(folder.path() / "err");
-  return r;
+  return run_cli(FLOQUET_CLI, args);
 }
 
 int count_lines(const std::string& s) {

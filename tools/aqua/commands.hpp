@@ -10,12 +10,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "run_commands.hpp"
+
 #include "aqua/params.hpp"
 #include "aqua/single_paddle.hpp"
 
 namespace aqua::cli {
 
-using Action = std::function<int()>;
+using Action = floquet::cli::Action;
 
 // `aqua simulate [--params FILE] (--amplitude-deg A --period P [--offset-deg L…] | --force F)
 //  [--duration T] [--out traj.csv] [--json] …`

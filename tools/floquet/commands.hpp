@@ -6,9 +6,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "run_commands.hpp"
+
 namespace floquet::cli {
 
-using Action = std::function<int()>;
+// Action: see run_commands.hpp.
 
 // `floquet exponents MODEL [--steps N] [--tol T] [--method M] [--max-steps N] [--json]`
 Action add_exponents_command(CLI::App& app);

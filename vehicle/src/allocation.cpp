@@ -161,8 +161,7 @@ Gait ReverseSolution::gait(const VehicleParameters& parameters) const {
     out[i].amplitude = paddles[i].amplitude;
     out[i].period = paddles[i].period;
     out[i].offset = paddles[i].offset;
-    out[i].phase =
-        is_middle_paddle(i) ? parameters.gait.delta_middle : parameters.gait.delta_corners;
+    out[i].phase = gait_phase(parameters, i);
   }
   return out;
 }

@@ -9,6 +9,10 @@
 
 namespace aqua {
 
+double gait_phase(const VehicleParameters& parameters, int paddle) {
+  return is_middle_paddle(paddle) ? parameters.gait.delta_middle : parameters.gait.delta_corners;
+}
+
 Gait symmetric_gait(const VehicleParameters& parameters, double amplitude, double period,
                     const std::array<double, paddle_count>& offsets) {
   Gait gait;
@@ -16,8 +20,7 @@ Gait symmetric_gait(const VehicleParameters& parameters, double amplitude, doubl
     gait[i].amplitude = amplitude;
     gait[i].period = period;
     gait[i].offset = offsets[i];
-    gait[i].phase =
-        is_middle_paddle(i) ? parameters.gait.delta_middle : parameters.gait.delta_corners;
+    gait[i].phase = gait_phase(parameters, i);
   }
   return gait;
 }

@@ -54,11 +54,11 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
                      const CommandSchedule* schedule, const InitialConditions& initial,
                      const SimulationOptions& options) {
   check_options(options, initial);
-  validate(parameters);
   if (schedule != nullptr &&
       (!(std::isfinite(schedule->interval) && schedule->interval > 0.0) || !schedule->update))
     throw floquet::InputError("", "command schedule", "needs an interval > 0 and an update");
-  VehicleDynamics dynamics(parameters, options.paddle, options.motor, options.current);
+  VehicleDynamics dynamics(parameters, options.paddle, options.motor,
+                           options.current);  // validates
 
   VehicleState x{};
   for (int k = 0; k < 6; ++k)

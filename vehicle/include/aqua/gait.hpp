@@ -16,6 +16,9 @@ struct PaddleCommand {
 
 using Gait = std::array<PaddleCommand, paddle_count>;
 
+// Phase δ of paddle i in the parameters' gait (middle-off by default: corners 0, middle π).
+double gait_phase(const VehicleParameters& parameters, int paddle);
+
 // All six paddles at amplitude A (rad) and period P (s), offsets λ_i (rad), with the phases of
 // the parameters' gait (middle-off by default: corners δ = 0, middle paddles δ = π).
 Gait symmetric_gait(const VehicleParameters& parameters, double amplitude, double period,

@@ -1,0 +1,48 @@
+#include "run_commands.hpp"
+
+#include <iostream>
+#include <new>
+
+#include "floquet/errors.hpp"
+
+namespace floquet::cli {
+namespace {
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+}  // namespace
+
+int run_commands(CLI::App& app, int argc, char** argv,
+                 const std::vector<std::pair<std::string, Action>>& commands,
+                 const std::string& program) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& [name, action] : commands)
+      if (app.got_subcommand(name)) return action();
+    std::cerr << program << ": error: no command given (try --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << program << ": error: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const NumericalError& e) {
+    std::cerr << program << ": numerical failure: " << one_line(e.what()) << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << program << ": numerical failure: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": failure: " << one_line(e.what()) << "\n";
+    return 1;
+  }
+}
+
+}  // namespace floquet::cli

@@ -1,5 +1,9 @@
 add_library(floquet_periodic
   src/errors.cpp
+  src/status.cpp
+  src/format.cpp
+  src/spectrum.cpp
+  src/harmonic_fit.cpp
   src/periodic_matrix.cpp
   src/model_file.cpp
   src/matrix_market.cpp

@@ -22,7 +22,7 @@ std::string compose(const std::string& file, const std::string& field, const std
 }  // namespace
 
 InputError::InputError(std::string file, std::string field, std::string reason, int line)
-    : std::runtime_error(compose(file, field, reason, line)),
+    : Error(compose(file, field, reason, line)),
       file_(std::move(file)),
       field_(std::move(field)),
       reason_(std::move(reason)),

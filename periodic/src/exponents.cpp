@@ -2,75 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <numbers>
-#include <sstream>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
-#include "floquet/linalg/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/linalg/periodic_schur.hpp"
 #include "floquet/monodromy.hpp"
+#include "floquet/spectrum.hpp"
+#include "kernel_boundary.hpp"
 
 namespace floquet {
 namespace {
-
-constexpr double pi = std::numbers::pi;
 
 struct Spectrum {
   Eigen::VectorXcd log_multipliers;  // sorted
   int factors_used = 0;
 };
 
-// Sorts by decreasing real part, then decreasing imaginary part.
-void sort_logs(Eigen::VectorXcd& logs) {
-  std::sort(logs.data(), logs.data() + logs.size(),
-            [](const std::complex<double>& a, const std::complex<double>& b) {
-              if (a.real() != b.real()) return a.real() > b.real();
-              return a.imag() > b.imag();
-            });
-}
-
 Spectrum spectrum(const PeriodicMatrix& A, int steps, const ExponentOptions& options) {
-  SteppingOptions stepping;
-  stepping.rule = options.rule;
+  SteppingOptions stepping = options.stepping;
   stepping.steps = steps;
-  stepping.threads = options.threads;
-  stepping.rule_options = options.rule_options;
   const std::vector<Eigen::MatrixXd> groups =
       grouped_step_factors(A, stepping, options.group_condition_limit);
   Spectrum s;
   s.log_multipliers = log_multipliers(groups);
   s.factors_used = static_cast<int>(groups.size());
-  sort_logs(s.log_multipliers);
+  sort_exponents(s.log_multipliers);
   return s;
 }
 
-// Distance between two exponents with the imaginary parts compared modulo Ω.
-double exponent_distance(std::complex<double> a, std::complex<double> b, double omega) {
-  double di = std::remainder(a.imag() - b.imag(), omega);
-  return std::hypot(a.real() - b.real(), di);
-}
-
-// Largest change of an exponent between two runs, pairing each fine exponent with the nearest
-// unused coarse one (the lists are short).
-double largest_change(const Eigen::VectorXcd& coarse, const Eigen::VectorXcd& fine, double omega) {
-  std::vector<bool> used(coarse.size(), false);
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < fine.size(); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    Eigen::Index best_j = -1;
-    for (Eigen::Index j = 0; j < coarse.size(); ++j) {
-      if (used[j]) continue;
-      const double d = exponent_distance(fine[i], coarse[j], omega);
-      if (d < best) {
-        best = d;
-        best_j = j;
-      }
-    }
-    if (best_j >= 0) used[best_j] = true;
-    worst = std::max(worst, best);
-  }
-  return worst;
+// The scale of the relative error estimate: max(max_i |ω_i|, 1/P).
+double exponent_scale(const Eigen::VectorXcd& logs, double P) {
+  double s = 1.0 / P;
+  for (Eigen::Index i = 0; i < logs.size(); ++i)
+    s = std::max(s, std::abs(logs[i] / P));
+  return s;
 }
 
 // An upper bound of sup_t ‖A(t)‖₂ (‖X‖₂ ≤ √(‖X‖₁‖X‖∞) per term).
@@ -97,11 +63,115 @@ int initial_steps(const PeriodicMatrix& A) {
                   static_cast<int>(A.breakpoints().size()));
 }
 
-std::string format_double(double x) {
-  std::ostringstream out;
-  out.precision(3);
-  out << x;
-  return out.str();
+// The outcome of step doubling: the chosen spectrum and its error estimates.
+struct StepDoubling {
+  Spectrum chosen;
+  int steps = 0;
+  double change = 0.0;    // absolute error estimate (1/s)
+  double estimate = 0.0;  // relative
+  bool capped = false;    // the step cap was reached before the tolerance
+};
+
+// Step doubling. With d the change of the exponents from m to 2m steps and p the rule's order,
+// the error of the 2m result is d / (2^p − 1) in the asymptotic regime, and the error of the m
+// result is d · 2^p / (2^p − 1). When three levels show convergence much slower than h^p
+// (pre-asymptotic), d itself is used.
+double rule_gain(StepRule rule) {
+  const int order = nominal_order(rule);
+  return order > 0 ? std::ldexp(1.0, order) : 1.0;
+}
+
+// options.stepping.steps = N: the N-step result, estimated from the 2N run.
+StepDoubling fixed_step_doubling(const PeriodicMatrix& A, const ExponentOptions& options) {
+  const double P = A.period(), modulus = A.angular_frequency() * P;
+  const int order = nominal_order(options.stepping.rule);
+  const double gain = rule_gain(options.stepping.rule);
+  StepDoubling out;
+  out.steps = options.stepping.steps;
+  out.chosen = spectrum(A, out.steps, options);
+  const Spectrum finer = spectrum(A, 2 * out.steps, options);
+  const double d =
+      largest_pairing_distance(out.chosen.log_multipliers, finer.log_multipliers, modulus) / P;
+  out.change = order > 0 ? d * gain / (gain - 1.0) : d;
+  out.estimate = out.change / exponent_scale(finer.log_multipliers, P);
+  return out;
+}
+
+// Automatic: double from initial_steps() until the estimate meets the tolerance or the cap.
+StepDoubling automatic_step_doubling(const PeriodicMatrix& A, const ExponentOptions& options) {
+  const double P = A.period(), modulus = A.angular_frequency() * P;
+  const int order = nominal_order(options.stepping.rule);
+  const double gain = rule_gain(options.stepping.rule);
+  int m = std::min(initial_steps(A), std::max(1, options.max_steps / 2));
+  Spectrum coarse = spectrum(A, m, options);
+  double previous_d = -1.0;
+  StepDoubling out;
+  while (true) {
+    Spectrum fine = spectrum(A, 2 * m, options);
+    const double d =
+        largest_pairing_distance(coarse.log_multipliers, fine.log_multipliers, modulus) / P;
+    const double scale = exponent_scale(fine.log_multipliers, P);
+    const bool rounding_level = d <= 1e-14 * scale;
+    const bool pre_asymptotic = previous_d >= 0.0 && !rounding_level && previous_d < d * gain / 4.0;
+    out.change = (order > 0 && !pre_asymptotic) ? d / (gain - 1.0) : d;
+    out.estimate = out.change / scale;
+    out.chosen = std::move(fine);
+    out.steps = 2 * m;
+    if (out.estimate <= options.tolerance) return out;
+    if (4 * m > options.max_steps) {
+      out.capped = true;
+      return out;
+    }
+    coarse = std::move(out.chosen);
+    previous_d = d;
+    m *= 2;
+  }
+}
+
+// Multipliers from their logarithms; real multipliers stay exactly real (exp(iπ) would add a
+// rounding-level imaginary part).
+Eigen::VectorXcd multipliers_of(const Eigen::VectorXcd& logs) {
+  Eigen::VectorXcd values(logs.size());
+  for (Eigen::Index i = 0; i < logs.size(); ++i) {
+    const std::complex<double> log = logs[i];
+    if (log.imag() == 0.0 || log.imag() == pi)
+      values[i] = (log.imag() == 0.0 ? 1.0 : -1.0) * std::exp(log.real());
+    else
+      values[i] = std::exp(log);
+  }
+  return values;
+}
+
+// Verdict per exponent and overall: unstable if any, else marginal if any, else stable.
+void classify(ExponentResult& result, double band) {
+  const Eigen::Index n = result.exponents.size();
+  result.verdicts.resize(n);
+  bool any_unstable = false, any_marginal = false;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double re = result.exponents[i].real();
+    const Stability v =
+        re > band ? Stability::unstable : (re < -band ? Stability::stable : Stability::marginal);
+    result.verdicts[i] = v;
+    any_unstable |= v == Stability::unstable;
+    any_marginal |= v == Stability::marginal;
+  }
+  result.stability =
+      any_unstable ? Stability::unstable : (any_marginal ? Stability::marginal : Stability::stable);
+}
+
+// Liouville: Σ Re ω_i = mean trace of A, within what the error estimate allows.
+void check_liouville(ExponentResult& result, const PeriodicMatrix& A, double scale) {
+  const Eigen::Index n = result.exponents.size();
+  result.sum_exponents = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    result.sum_exponents += result.exponents[i].real();
+  result.mean_trace = A.mean_trace();
+  const double gap = std::abs(result.sum_exponents - result.mean_trace);
+  const double allowed = std::max(1e-8 * scale * static_cast<double>(std::max<Eigen::Index>(n, 1)),
+                                  10.0 * static_cast<double>(n) * result.absolute_error_estimate);
+  if (gap > allowed)
+    result.warn("Liouville check off: sum of exponents " + format_number(result.sum_exponents) +
+                " vs mean trace " + format_number(result.mean_trace));
 }
 
 }  // namespace
@@ -118,13 +188,27 @@ std::string to_string(Stability stability) {
   return "unknown";
 }
 
+bool ExponentOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .nested(stepping.rule_options)
+      .require(stepping.steps >= 0, "steps", "must be ≥ 1 (or 0 for automatic)")
+      .require(tolerance > 0.0 && std::isfinite(tolerance), "tolerance",
+               "must be a finite number > 0")
+      .require(max_steps >= 1, "max_steps", "must be ≥ 1")
+      .require(group_condition_limit >= 1.0, "group_condition_limit", "must be ≥ 1")
+      .require(marginal_tolerance >= 0.0, "marginal_tolerance", "must be ≥ 0")
+      .ok();
+}
+
+std::string ExponentResult::brief_report() const {
+  return status_report() + ": " + std::to_string(exponents.size()) + " exponents (" +
+         to_string(stability) + "), " + std::to_string(steps) + " steps, error estimate " +
+         format_number(error_estimate);
+}
+
 Eigen::VectorXcd log_multipliers(const std::vector<Eigen::MatrixXd>& factors) {
-  linalg::PeriodicSchurResult schur;
-  try {
-    schur = linalg::periodic_schur(factors);
-  } catch (const linalg::LinalgError& e) {
-    throw NumericalError(e.what());
-  }
+  const linalg::PeriodicSchurResult schur =
+      detail::translate_kernel_errors([&] { return linalg::periodic_schur(factors); });
   Eigen::VectorXcd logs(static_cast<Eigen::Index>(schur.eigenvalues.size()));
   for (std::size_t i = 0; i < schur.eigenvalues.size(); ++i)
     logs[i] = schur.eigenvalues[i].log();
@@ -132,117 +216,33 @@ Eigen::VectorXcd log_multipliers(const std::vector<Eigen::MatrixXd>& factors) {
 }
 
 ExponentResult poincare_exponents(const PeriodicMatrix& A, const ExponentOptions& options) {
-  if (A.rows() != A.cols())
-    throw InputError(
-        "", "A",
-        "must be square, got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
-  if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
-    throw InputError("", "tolerance", "must be a finite number > 0");
-  if (options.steps < 0) throw InputError("", "steps", "must be ≥ 1 (or 0 for automatic)");
-  if (options.max_steps < 1) throw InputError("", "max_steps", "must be ≥ 1");
-
+  require_square(A);
+  require_valid(options);
   const double P = A.period();
-  const double omega = A.angular_frequency();
+  const StepDoubling run = options.stepping.steps > 0 ? fixed_step_doubling(A, options)
+                                                      : automatic_step_doubling(A, options);
   ExponentResult result;
   result.period = P;
   result.dimension = A.rows();
-  result.rule = options.rule;
+  result.rule = options.stepping.rule;
+  result.steps = run.steps;
+  result.factors_used = run.chosen.factors_used;
+  result.error_estimate = run.estimate;
+  result.absolute_error_estimate = run.change;
+  if (run.capped)
+    result.warn("step cap reached: " + std::to_string(run.steps) +
+                    " steps give an error estimate of " + format_number(run.estimate) +
+                    ", above the tolerance " + format_number(options.tolerance),
+                Status::not_converged);
+  else if (!(run.estimate <= options.tolerance))
+    result.status = Status::not_converged;
 
-  auto scale_of = [&](const Eigen::VectorXcd& logs) {
-    double s = 1.0 / P;
-    for (Eigen::Index i = 0; i < logs.size(); ++i)
-      s = std::max(s, std::abs(logs[i] / P));
-    return s;
-  };
-
-  // Step doubling. With d the change of the exponents from m to 2m steps and p the rule's order,
-  // the error of the 2m result is d / (2^p − 1) in the asymptotic regime, and the error of the m
-  // result is d · 2^p / (2^p − 1). When three levels show convergence much slower than h^p
-  // (pre-asymptotic), d itself is used.
-  const int order = nominal_order(options.rule);
-  const double gain = order > 0 ? std::ldexp(1.0, order) : 1.0;
-  Spectrum chosen;
-  double change = 0.0;
-  if (options.steps > 0) {
-    chosen = spectrum(A, options.steps, options);
-    const Spectrum finer = spectrum(A, 2 * options.steps, options);
-    const double d = largest_change(chosen.log_multipliers, finer.log_multipliers, omega * P) / P;
-    change = order > 0 ? d * gain / (gain - 1.0) : d;
-    result.steps = options.steps;
-    result.error_estimate = change / scale_of(finer.log_multipliers);
-    result.converged = result.error_estimate <= options.tolerance;
-  } else {
-    int m = std::min(initial_steps(A), std::max(1, options.max_steps / 2));
-    Spectrum coarse = spectrum(A, m, options);
-    double previous_d = -1.0;
-    while (true) {
-      Spectrum fine = spectrum(A, 2 * m, options);
-      const double d = largest_change(coarse.log_multipliers, fine.log_multipliers, omega * P) / P;
-      const double scale = scale_of(fine.log_multipliers);
-      const bool rounding_level = d <= 1e-14 * scale;
-      const bool pre_asymptotic =
-          previous_d >= 0.0 && !rounding_level && previous_d < d * gain / 4.0;
-      change = (order > 0 && !pre_asymptotic) ? d / (gain - 1.0) : d;
-      const double estimate = change / scale;
-      chosen = std::move(fine);
-      result.steps = 2 * m;
-      result.error_estimate = estimate;
-      if (estimate <= options.tolerance) break;
-      if (4 * m > options.max_steps) {
-        result.converged = false;
-        result.warnings.push_back("step cap reached: " + std::to_string(2 * m) +
-                                  " steps give an error estimate of " + format_double(estimate) +
-                                  ", above the tolerance " + format_double(options.tolerance));
-        break;
-      }
-      coarse = std::move(chosen);
-      previous_d = d;
-      m *= 2;
-    }
-  }
-  result.absolute_error_estimate = change;
-  result.factors_used = chosen.factors_used;
-
-  const Eigen::Index n = chosen.log_multipliers.size();
-  result.log_multipliers = chosen.log_multipliers;
-  result.exponents = chosen.log_multipliers / P;
-  result.multipliers.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const std::complex<double> log = chosen.log_multipliers[i];
-    // Real multipliers stay exactly real (exp(iπ) would add a rounding-level imaginary part).
-    if (log.imag() == 0.0 || log.imag() == pi)
-      result.multipliers[i] = (log.imag() == 0.0 ? 1.0 : -1.0) * std::exp(log.real());
-    else
-      result.multipliers[i] = std::exp(log);
-  }
-
-  const double scale = scale_of(chosen.log_multipliers);
-  const double band = std::max(options.marginal_tolerance * scale, 10.0 * change);
-  result.verdicts.resize(n);
-  bool any_unstable = false, any_marginal = false;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double re = result.exponents[i].real();
-    Stability v =
-        re > band ? Stability::unstable : (re < -band ? Stability::stable : Stability::marginal);
-    result.verdicts[i] = v;
-    any_unstable |= v == Stability::unstable;
-    any_marginal |= v == Stability::marginal;
-  }
-  result.stability =
-      any_unstable ? Stability::unstable : (any_marginal ? Stability::marginal : Stability::stable);
-
-  result.sum_exponents = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    result.sum_exponents += result.exponents[i].real();
-  result.mean_trace = A.mean_trace();
-  const double liouville_gap = std::abs(result.sum_exponents - result.mean_trace);
-  const double liouville_allowed =
-      std::max(1e-8 * scale * static_cast<double>(std::max<Eigen::Index>(n, 1)),
-               10.0 * static_cast<double>(n) * change);
-  if (liouville_gap > liouville_allowed)
-    result.warnings.push_back("Liouville check off: sum of exponents " +
-                              format_double(result.sum_exponents) + " vs mean trace " +
-                              format_double(result.mean_trace));
+  result.log_multipliers = run.chosen.log_multipliers;
+  result.exponents = run.chosen.log_multipliers / P;
+  result.multipliers = multipliers_of(run.chosen.log_multipliers);
+  const double scale = exponent_scale(run.chosen.log_multipliers, P);
+  classify(result, std::max(options.marginal_tolerance * scale, 10.0 * run.change));
+  check_liouville(result, A, scale);
   return result;
 }
 

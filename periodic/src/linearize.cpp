@@ -2,9 +2,10 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
-#include <sstream>
 
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+#include "floquet/harmonic_fit.hpp"
 
 namespace floquet {
 namespace {
@@ -12,10 +13,7 @@ namespace {
 using State = std::vector<double>;
 
 std::string short_number(double x) {
-  std::ostringstream out;
-  out.precision(3);
-  out << x;
-  return out.str();
+  return format_number(x);
 }
 
 Eigen::VectorXd nominal(const NonlinearSystem& s, double t) {
@@ -82,98 +80,145 @@ Eigen::VectorXd integrate_state(const NonlinearSystem& system, const Eigen::Vect
   return Eigen::Map<const Eigen::VectorXd>(x.data(), n);
 }
 
-SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::VectorXd& guess,
-                                  const SteadyStateOptions& options) {
-  validate(system, guess);
-  const Eigen::Index n = system.states;
-  const double P = system.period;
-  std::vector<Eigen::Index> shot;  // indices of the states in the shooting
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (!is_drift(system, i)) shot.push_back(i);
-  const Eigen::Index k = static_cast<Eigen::Index>(shot.size());
+namespace {
 
-  auto with_drift_reset = [&](Eigen::VectorXd x) {
-    for (Eigen::Index i = 0; i < n; ++i)
+// The shooting problem: the period map restricted to the shot (non-drift) states.
+struct Shooting {
+  const NonlinearSystem& system;
+  const Eigen::VectorXd& guess;
+  const SteadyStateOptions& options;
+  std::vector<Eigen::Index> shot;  // indices of the states in the shooting
+
+  Shooting(const NonlinearSystem& s, const Eigen::VectorXd& g, const SteadyStateOptions& o)
+      : system(s), guess(g), options(o) {
+    for (Eigen::Index i = 0; i < s.states; ++i)
+      if (!is_drift(s, i)) shot.push_back(i);
+  }
+  Eigen::Index size() const { return static_cast<Eigen::Index>(shot.size()); }
+  Eigen::VectorXd map(const Eigen::VectorXd& x) const {
+    return integrate_state(system, x, 0.0, system.period, options);
+  }
+  Eigen::VectorXd with_drift_reset(Eigen::VectorXd x) const {
+    for (Eigen::Index i = 0; i < system.states; ++i)
       if (is_drift(system, i)) x[i] = guess[i];
     return x;
-  };
-  auto map = [&](const Eigen::VectorXd& x) { return integrate_state(system, x, 0.0, P, options); };
-  auto defect = [&](const Eigen::VectorXd& x) {
+  }
+  // x(P) − x(0) on the shot states.
+  Eigen::VectorXd defect(const Eigen::VectorXd& x) const {
     const Eigen::VectorXd after = map(x);
-    Eigen::VectorXd d(k);
-    for (Eigen::Index j = 0; j < k; ++j)
+    Eigen::VectorXd d(size());
+    for (Eigen::Index j = 0; j < size(); ++j)
       d[j] = after[shot[j]] - x[shot[j]];
     return d;
-  };
-  auto measure = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& d) {
+  }
+  // ‖d‖∞ / max(1, ‖x_shot‖∞), the tolerance's measure.
+  double measure(const Eigen::VectorXd& x, const Eigen::VectorXd& d) const {
     double scale = 1.0;
     for (Eigen::Index j : shot)
       scale = std::max(scale, std::abs(x[j]));
     return d.size() ? d.cwiseAbs().maxCoeff() / scale : 0.0;
-  };
-
-  auto report = [&](const std::string& line) {
-    if (options.progress) options.progress(line);
-  };
-  Eigen::VectorXd x = guess;
-  report("warm-up: " + std::to_string(options.warmup_periods) + " periods of plain integration");
-  for (int p = 0; p < options.warmup_periods; ++p)
-    x = with_drift_reset(map(x));
-
-  SteadyState result;
-  Eigen::VectorXd d = defect(x);
-  result.residual = measure(x, d);
-  while (result.residual > options.tolerance &&
-         result.newton_iterations < options.max_newton_iterations) {
-    // Jacobian of the defect by central differences of the period map.
-    Eigen::MatrixXd J(k, k);
-    for (Eigen::Index j = 0; j < k; ++j) {
+  }
+  // Jacobian of the defect by central differences of the period map.
+  Eigen::MatrixXd defect_jacobian(const Eigen::VectorXd& x) const {
+    Eigen::MatrixXd J(size(), size());
+    for (Eigen::Index j = 0; j < size(); ++j) {
       const double h = 1e-6 * std::max(1.0, std::abs(x[shot[j]]));
       Eigen::VectorXd plus = x, minus = x;
       plus[shot[j]] += h;
       minus[shot[j]] -= h;
       J.col(j) = (defect(plus) - defect(minus)) / (2.0 * h);
     }
-    const Eigen::VectorXd step = J.partialPivLu().solve(-d);
-    if (!step.allFinite())
-      throw NumericalError(
-          "shooting: the Newton step is not finite (x(P) − x(0) has a singular Jacobian; are there "
-          "pure integrators to mark as drift?)");
-    double alpha = 1.0;
-    Eigen::VectorXd trial;
-    Eigen::VectorXd trial_defect;
-    double trial_residual = INFINITY;
-    for (int halving = 0; halving < 12; ++halving, alpha *= 0.5) {
-      trial = x;
-      for (Eigen::Index j = 0; j < k; ++j)
-        trial[shot[j]] += alpha * step[j];
-      trial_defect = defect(trial);
-      trial_residual = measure(trial, trial_defect);
-      if (trial_residual < result.residual) break;
+    return J;
+  }
+  // ∂x(P)/∂x(0) of all states by central differences.
+  Eigen::MatrixXd monodromy(const Eigen::VectorXd& x) const {
+    const Eigen::Index n = system.states;
+    Eigen::MatrixXd M(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+      Eigen::VectorXd plus = x, minus = x;
+      plus[j] += h;
+      minus[j] -= h;
+      M.col(j) = (map(plus) - map(minus)) / (2.0 * h);
     }
+    return M;
+  }
+};
+
+// One damped Newton iteration from (x, d, residual); false when even the most damped step makes
+// no progress.
+bool newton_iteration(const Shooting& shooting, Eigen::VectorXd& x, Eigen::VectorXd& d,
+                      double& residual) {
+  const Eigen::VectorXd step = shooting.defect_jacobian(x).partialPivLu().solve(-d);
+  if (!step.allFinite())
+    throw NumericalError(
+        "shooting: the Newton step is not finite (x(P) − x(0) has a singular Jacobian; are there "
+        "pure integrators to mark as drift?)");
+  double alpha = 1.0;
+  Eigen::VectorXd trial, trial_defect;
+  double trial_residual = INFINITY;
+  for (int halving = 0; halving < 12; ++halving, alpha *= 0.5) {
+    trial = x;
+    for (Eigen::Index j = 0; j < shooting.size(); ++j)
+      trial[shooting.shot[j]] += alpha * step[j];
+    trial_defect = shooting.defect(trial);
+    trial_residual = shooting.measure(trial, trial_defect);
+    if (trial_residual < residual) break;
+  }
+  if (!(trial_residual < residual)) return false;  // no progress even with damping
+  x = trial;
+  d = trial_defect;
+  residual = trial_residual;
+  return true;
+}
+
+}  // namespace
+
+bool SteadyStateOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .require(warmup_periods >= 0, "warmup_periods", "must be ≥ 0")
+      .require(max_newton_iterations >= 0, "max_newton_iterations", "must be ≥ 0")
+      .require(tolerance > 0.0, "tolerance", "must be > 0")
+      .require(relative_tolerance > 0.0 && absolute_tolerance > 0.0, "relative_tolerance",
+               "the integrator tolerances must be > 0")
+      .ok();
+}
+
+std::string SteadyState::brief_report() const {
+  return status_report() + ": periodicity defect " + format_number(residual) + " after " +
+         std::to_string(newton_iterations) + " Newton iterations";
+}
+
+SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::VectorXd& guess,
+                                  const SteadyStateOptions& options) {
+  validate(system, guess);
+  require_valid(options);
+  const Shooting shooting(system, guess, options);
+  auto report = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  Eigen::VectorXd x = guess;
+  report("warm-up: " + std::to_string(options.warmup_periods) + " periods of plain integration");
+  for (int p = 0; p < options.warmup_periods; ++p)
+    x = shooting.with_drift_reset(shooting.map(x));
+
+  SteadyState result;
+  Eigen::VectorXd d = shooting.defect(x);
+  result.residual = shooting.measure(x, d);
+  while (result.residual > options.tolerance &&
+         result.newton_iterations < options.max_newton_iterations) {
     ++result.newton_iterations;
-    if (!(trial_residual < result.residual)) break;  // no progress even with damping
-    x = trial;
-    d = trial_defect;
-    result.residual = trial_residual;
+    if (!newton_iteration(shooting, x, d, result.residual)) break;
     report("shooting: Newton iteration " + std::to_string(result.newton_iterations) +
            ", periodicity defect " + short_number(result.residual));
   }
-  result.converged = result.residual <= options.tolerance;
-  if (!result.converged)
+  if (!(result.residual <= options.tolerance))
     throw NumericalError(
         "shooting did not converge: after " + std::to_string(result.newton_iterations) +
         " Newton iterations the periodicity defect is " + short_number(result.residual) +
         " (tolerance " + short_number(options.tolerance) + ")");
   result.initial_state = x;
-  result.monodromy.resize(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
-    Eigen::VectorXd plus = x, minus = x;
-    plus[j] += h;
-    minus[j] -= h;
-    result.monodromy.col(j) = (map(plus) - map(minus)) / (2.0 * h);
-  }
+  result.monodromy = shooting.monodromy(x);
   return result;
 }
 
@@ -242,16 +287,6 @@ PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x
   return out;
 }
 
-// The trigonometric fit of the samples truncated to order K.
-PeriodicMatrix truncated_fit(double period, const std::vector<Eigen::MatrixXd>& samples,
-                             int harmonics) {
-  const PeriodicMatrix all = PeriodicMatrix::sampled(period, samples, Interpolation::trigonometric);
-  std::vector<Harmonic> terms;
-  for (const Harmonic& h : all.harmonics())
-    if (h.order <= harmonics) terms.push_back(h);
-  return PeriodicMatrix::harmonic(period, all.constant_term(), terms);
-}
-
 double largest_coefficient_change(const PeriodicMatrix& a, const PeriodicMatrix& b) {
   double change = (a.constant_term() - b.constant_term()).norm();
   for (std::size_t k = 0; k < std::min(a.harmonics().size(), b.harmonics().size()); ++k) {
@@ -263,31 +298,17 @@ double largest_coefficient_change(const PeriodicMatrix& a, const PeriodicMatrix&
 
 }  // namespace
 
-Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& guess,
-                        const LinearizationOptions& options) {
-  validate(system, guess);
-  if (options.phases < 1) throw InputError("", "phases", "must be ≥ 1");
-  if (options.harmonics < 0) throw InputError("", "harmonics", "must be ≥ 0");
-  Linearization result;
-  if (options.phases < 2 * options.harmonics + 1)
-    result.warnings.push_back(std::to_string(options.phases) + " phases cannot resolve " +
-                              std::to_string(options.harmonics) + " harmonics (need at least " +
-                              std::to_string(2 * options.harmonics + 1) + ")");
-  SteadyStateOptions steady = options.steady_state;
-  if (!steady.progress) steady.progress = options.progress;
-  result.steady_state = periodic_steady_state(system, guess, steady);
-  if (options.progress)
-    options.progress("Jacobians at " + std::to_string(options.phases) +
-                     " phases (steady-state defect " + short_number(result.steady_state.residual) +
-                     ")");
+namespace {
+
+// Ā, the RMS table, the harmonic fits of A and B and their residuals at the sample phases.
+void fit_samples(const NonlinearSystem& system, const PhaseSamples& samples, int harmonics,
+                 Linearization& result) {
   const double P = system.period;
-  PhaseSamples samples =
-      sample_jacobians(system, result.steady_state.initial_state, options.phases, options);
   result.phase_times = samples.times;
   result.orbit = samples.orbit;
   result.A_samples = samples.A;
   result.B_samples = samples.B;
-  result.A = truncated_fit(P, samples.A, options.harmonics);
+  result.A = truncated_harmonic_fit(P, samples.A, harmonics);
   result.A_mean = result.A.constant_term();
   const double scale = std::max(result.A_mean.norm(), 1.0);
   result.A_rms = Eigen::MatrixXd::Zero(system.states, system.states);
@@ -297,24 +318,69 @@ Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& gu
         std::max(result.A_fit_residual, (samples.A[i] - result.A(samples.times[i])).norm() / scale);
   }
   result.A_rms = (result.A_rms / static_cast<double>(samples.A.size())).cwiseSqrt();
-  if (system.inputs > 0) {
-    result.B = truncated_fit(P, samples.B, options.harmonics);
-    for (std::size_t i = 0; i < samples.B.size(); ++i)
-      result.B_fit_residual =
-          std::max(result.B_fit_residual, (samples.B[i] - result.B(samples.times[i])).norm() /
-                                              std::max(result.B.constant_term().norm(), 1.0));
-  }
-  // Aliasing: the kept coefficients must not move when the phases are doubled.
+  if (system.inputs == 0) return;
+  result.B = truncated_harmonic_fit(P, samples.B, harmonics);
+  for (std::size_t i = 0; i < samples.B.size(); ++i)
+    result.B_fit_residual =
+        std::max(result.B_fit_residual, (samples.B[i] - result.B(samples.times[i])).norm() /
+                                            std::max(result.B.constant_term().norm(), 1.0));
+}
+
+// Aliasing: the kept coefficients must not move when the phases are doubled.
+void check_aliasing(const NonlinearSystem& system, const PhaseSamples& samples,
+                    const LinearizationOptions& options, Linearization& result) {
   if (options.progress)
     options.progress("aliasing check with " + std::to_string(2 * options.phases) + " phases");
   const PhaseSamples finer = sample_jacobians(system, result.steady_state.initial_state,
                                               2 * options.phases, options, &samples);
+  const double scale = std::max(result.A_mean.norm(), 1.0);
   result.aliasing_change =
-      largest_coefficient_change(result.A, truncated_fit(P, finer.A, options.harmonics)) / scale;
+      largest_coefficient_change(
+          result.A, truncated_harmonic_fit(system.period, finer.A, options.harmonics)) /
+      scale;
   if (result.aliasing_change > 1e-6)
-    result.warnings.push_back("the fitted coefficients change by " +
-                              short_number(result.aliasing_change) +
-                              " (relative) when the phases are doubled: raise --phases (aliasing)");
+    result.warn("the fitted coefficients change by " + short_number(result.aliasing_change) +
+                " (relative) when the phases are doubled: raise --phases (aliasing)");
+}
+
+}  // namespace
+
+bool LinearizationOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .require(phases >= 1, "phases", "must be ≥ 1")
+      .require(harmonics >= 0, "harmonics", "must be ≥ 0")
+      .require(step_scale > 0.0, "step_scale", "must be > 0")
+      .nested(steady_state, "steady_state")
+      .ok();
+}
+
+std::string Linearization::brief_report() const {
+  return status_report() + ": " + std::to_string(A_mean.rows()) + " states, " +
+         std::to_string(phase_times.size()) + " phases, " + std::to_string(A.harmonics().size()) +
+         " harmonics, fit residual " + format_number(A_fit_residual) + ", aliasing change " +
+         format_number(aliasing_change);
+}
+
+Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& guess,
+                        const LinearizationOptions& options) {
+  validate(system, guess);
+  require_valid(options);
+  Linearization result;
+  if (options.phases < 2 * options.harmonics + 1)
+    result.warn(std::to_string(options.phases) + " phases cannot resolve " +
+                std::to_string(options.harmonics) + " harmonics (need at least " +
+                std::to_string(2 * options.harmonics + 1) + ")");
+  SteadyStateOptions steady = options.steady_state;
+  if (!steady.progress) steady.progress = options.progress;
+  result.steady_state = periodic_steady_state(system, guess, steady);
+  if (options.progress)
+    options.progress("Jacobians at " + std::to_string(options.phases) +
+                     " phases (steady-state defect " + short_number(result.steady_state.residual) +
+                     ")");
+  const PhaseSamples samples =
+      sample_jacobians(system, result.steady_state.initial_state, options.phases, options);
+  fit_samples(system, samples, options.harmonics, result);
+  check_aliasing(system, samples, options, result);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "floquet/errors.hpp"
+#include "floquet/status.hpp"
 
 namespace floquet {
 
@@ -29,13 +30,6 @@ std::vector<double> step_grid(const PeriodicMatrix& A, int steps) {
 }
 
 namespace {
-
-void require_square(const PeriodicMatrix& A) {
-  if (A.rows() != A.cols())
-    throw InputError(
-        "", "A",
-        "must be square, got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
-}
 
 // The number of threads to use for m steps of A (see SteppingOptions::threads).
 int thread_count(const PeriodicMatrix& A, int requested, int m) {
@@ -93,10 +87,57 @@ void check_finite(const Eigen::MatrixXd& H, int k, const std::vector<double>& gr
                          "] s gave a non-finite transition matrix");
 }
 
+// Multiplies consecutive factors into groups while the sum of their log norms stays within the
+// budget ½ ln(condition_limit), so that cond(group) ≤ exp(2 · Σ log norms) ≤ condition_limit.
+class FactorGrouping {
+ public:
+  explicit FactorGrouping(double condition_limit)
+      : budget_(0.5 * std::log(std::max(condition_limit, 1.0))) {}
+
+  // Appends the next factor in time order (it acts after the previous ones).
+  void add(const Eigen::MatrixXd& H, double log_norm) {
+    if (product_.size() != 0 && used_ + log_norm <= budget_) {
+      next_.noalias() = H * product_;
+      product_.swap(next_);
+      used_ += log_norm;
+    } else {
+      close();
+      product_ = H;
+      used_ = log_norm;
+    }
+  }
+
+  // The groups so far, the open one closed.
+  std::vector<Eigen::MatrixXd> finish() {
+    close();
+    return std::move(groups_);
+  }
+
+ private:
+  void close() {
+    if (product_.size() != 0) groups_.push_back(std::move(product_));
+    product_.resize(0, 0);
+  }
+
+  double budget_;
+  double used_ = 0.0;
+  Eigen::MatrixXd product_, next_;
+  std::vector<Eigen::MatrixXd> groups_;
+};
+
 }  // namespace
+
+bool SteppingOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .require(steps >= 1, "steps", "must be at least 1, got " + std::to_string(steps))
+      .require(threads >= 0, "threads", "must be ≥ 0 (0: automatic)")
+      .nested(rule_options)
+      .ok();
+}
 
 StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options) {
   require_square(A);
+  require_valid(options);
   StepFactors result;
   result.rule = options.rule;
   result.grid = step_grid(A, options.steps);
@@ -117,34 +158,25 @@ std::vector<Eigen::MatrixXd> grouped_step_factors(const PeriodicMatrix& A,
                                                   const SteppingOptions& options,
                                                   double condition_limit) {
   require_square(A);
+  require_valid(options);
   const std::vector<double> grid = step_grid(A, options.steps);
   const int m = static_cast<int>(grid.size()) - 1;
   const std::unique_ptr<Stepper> stepper = make_stepper(options.rule, A, options.rule_options);
   stepper->prepare(grid);
-  const double budget = 0.5 * std::log(std::max(condition_limit, 1.0));
   // Fixed blocks of steps (independent of the thread count); groups never cross a block edge.
   constexpr int block = 64;
   const int blocks = (m + block - 1) / block;
   std::vector<std::vector<Eigen::MatrixXd>> per_block(blocks);
   run_tasks(blocks, thread_count(A, options.threads, m), [&](int b, StepWorkspace& workspace) {
-    // The step rules use all of the workspace's scratch; H and the running product are local.
-    Eigen::MatrixXd H, next, product;
-    std::vector<Eigen::MatrixXd>& groups = per_block[b];
-    double used = 0.0;
+    // The step rules use all of the workspace's scratch; H and the grouping are local.
+    Eigen::MatrixXd H;
+    FactorGrouping grouping(condition_limit);
     for (int k = b * block; k < std::min(m, (b + 1) * block); ++k) {
       const double cost = stepper->step(grid[k], grid[k + 1], H, workspace);
       check_finite(H, k, grid);
-      if (product.size() != 0 && used + cost <= budget) {
-        next.noalias() = H * product;
-        product.swap(next);
-        used += cost;
-      } else {
-        if (product.size() != 0) groups.push_back(std::move(product));
-        product = H;
-        used = cost;
-      }
+      grouping.add(H, cost);
     }
-    if (product.size() != 0) groups.push_back(std::move(product));
+    per_block[b] = grouping.finish();
   });
   std::vector<Eigen::MatrixXd> groups;
   for (auto& g : per_block)
@@ -166,23 +198,10 @@ Eigen::MatrixXd monodromy(const PeriodicMatrix& A, const SteppingOptions& option
 }
 
 std::vector<Eigen::MatrixXd> grouped_factors(const StepFactors& factors, double condition_limit) {
-  const double budget = 0.5 * std::log(std::max(condition_limit, 1.0));
-  std::vector<Eigen::MatrixXd> groups;
-  Eigen::MatrixXd product;
-  double used = 0.0;
-  for (std::size_t k = 0; k < factors.factors.size(); ++k) {
-    const double cost = factors.log_norms[k];
-    if (product.size() != 0 && used + cost <= budget) {
-      product = factors.factors[k] * product;
-      used += cost;
-    } else {
-      if (product.size() != 0) groups.push_back(std::move(product));
-      product = factors.factors[k];
-      used = cost;
-    }
-  }
-  if (product.size() != 0) groups.push_back(std::move(product));
-  return groups;
+  FactorGrouping grouping(condition_limit);
+  for (std::size_t k = 0; k < factors.factors.size(); ++k)
+    grouping.add(factors.factors[k], factors.log_norms[k]);
+  return grouping.finish();
 }
 
 }  // namespace floquet

@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <set>
 #include <string>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 
 namespace floquet {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+constexpr double two_pi = 2.0 * pi;
 
 std::string shape(const Eigen::MatrixXd& m) {
   return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
@@ -258,6 +258,13 @@ double PeriodicMatrix::norm_bound() const {
     bound = std::max(bound, one_norm(value));
   }
   return bound;
+}
+
+void require_square(const PeriodicMatrix& A, std::string_view field) {
+  if (A.rows() != A.cols())
+    throw InputError(
+        "", std::string(field),
+        "must be square, got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
 }
 
 }  // namespace floquet

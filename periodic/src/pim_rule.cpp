@@ -12,6 +12,7 @@
 
 #include "floquet/errors.hpp"
 #include "floquet/linalg/expm.hpp"
+#include "kernel_boundary.hpp"
 #include "step_rule_implementations.hpp"
 
 namespace floquet {
@@ -92,7 +93,7 @@ class PimStepper final : public Stepper {
     const Eigen::MatrixXd& A0 = A_.constant_term();
     PimCoefficients c;
     c.h = h;
-    c.T = linalg::precise_expm(A0, h).value();
+    c.T = detail::translate_kernel_errors([&] { return linalg::precise_expm(A0, h).value(); });
     for (const Harmonic& term : A_.harmonics()) {
       const double w = term.order * A_.angular_frequency();
       Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(3 * n, 3 * n);
@@ -100,7 +101,8 @@ class PimStepper final : public Stepper {
       Z.block(0, n, n, n).setIdentity();
       Z.block(n, 2 * n, n, n).diagonal().setConstant(w);
       Z.block(2 * n, n, n, n).diagonal().setConstant(-w);
-      const Eigen::MatrixXd E = linalg::precise_expm(Z, h).value();
+      const Eigen::MatrixXd E =
+          detail::translate_kernel_errors([&] { return linalg::precise_expm(Z, h).value(); });
       const Eigen::MatrixXd Gc = E.block(0, n, n, n), Gs = E.block(0, 2 * n, n, n);
       const Eigen::MatrixXd& D = term.sin;   // D_j multiplies sin
       const Eigen::MatrixXd& Ec = term.cos;  // E_j multiplies cos

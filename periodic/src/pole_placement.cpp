@@ -2,23 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
+#include "floquet/format.hpp"
+#include "floquet/harmonic_fit.hpp"
+#include "floquet/spectrum.hpp"
 
 namespace floquet {
 namespace {
 
-constexpr double pi = std::numbers::pi;
-
 std::string text(std::complex<double> z) {
-  std::ostringstream out;
-  out.precision(6);
-  out << z.real();
-  if (z.imag() != 0.0) out << (z.imag() < 0 ? "-" : "+") << std::abs(z.imag()) << "i";
-  return out.str();
+  return format_complex(z, 6);
 }
 
 // J'_c from the requested exponents: 1×1 blocks for real ones, [[σ, ω], [−ω, σ]] for each pair.
@@ -63,55 +60,30 @@ Eigen::MatrixXd requested_block_matrix(const std::vector<std::complex<double>>& 
   return J;
 }
 
-std::complex<double> principal(std::complex<double> z, double P) {
-  const double w = 2.0 * pi / P;
-  double im = std::remainder(z.imag(), w);
-  if (im <= -pi / P) im += w;
-  return {z.real(), im};
-}
-
-void sort_exponents(Eigen::VectorXcd& v) {
-  std::sort(v.data(), v.data() + v.size(), [](std::complex<double> a, std::complex<double> b) {
-    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
-  });
-}
-
-}  // namespace
-
-PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B,
-                                const PlacementRequest& request, const PlacementOptions& options) {
+void validate_request(const PeriodicMatrix& A, const PeriodicMatrix& B,
+                      const PlacementRequest& request, const PlacementOptions& options) {
   const Eigen::Index n = A.rows();
-  if (A.rows() != A.cols()) throw InputError("", "A", "must be square");
+  require_square(A);
   if (B.rows() != n || B.cols() < 1)
     throw InputError("", "B",
                      "must have " + std::to_string(n) + " rows and at least one column, got " +
                          std::to_string(B.rows()) + "x" + std::to_string(B.cols()));
   if (std::abs(B.period() - A.period()) > 1e-12 * A.period())
     throw InputError("", "B", "period differs from A's");
-  if (options.grid < 1) throw InputError("", "grid", "must be ≥ 1");
-  if (options.harmonics < 0) throw InputError("", "harmonics", "must be ≥ 0");
+  require_valid(options);
   const Eigen::Index m = B.cols();
   if (static_cast<Eigen::Index>(request.exponents.size()) != m)
     throw InputError(
         "", "exponents",
         std::to_string(request.exponents.size()) + " exponents requested for " + std::to_string(m) +
             " inputs: modal placement moves exactly as many exponents as there are inputs");
-  const Eigen::MatrixXd J_wanted = requested_block_matrix(request.exponents);
-  const double P = A.period();
+}
 
-  auto factors = std::make_shared<const FloquetFactors>(A, options.factors);
-  if (factors->used_logarithm_fallback())
-    throw NumericalError(
-        "the monodromy is nearly defective, so no modal (block-diagonal) J exists: " +
-        factors->warnings().front());
-  const std::vector<ModalBlock>& blocks = factors->blocks();
-
-  PlacementResult result;
-  result.J = factors->J();
-  result.J_controlled = J_wanted;
-  result.warnings = factors->warnings();
-
-  // Controlled modes.
+// The controlled modes: the request's, or the least stable ones that fit the input count. Checks
+// that they exist, are distinct, span m states and share one periodicity (returned as `sign`).
+std::vector<int> controlled_modes(const FloquetFactors& factors, const PlacementRequest& request,
+                                  Eigen::Index m, double& sign) {
+  const std::vector<ModalBlock>& blocks = factors.blocks();
   std::vector<int> chosen = request.modes;
   if (chosen.empty()) {
     Eigen::Index size = 0;
@@ -138,121 +110,168 @@ PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B
                      "the controlled modes span " + std::to_string(controlled_size) +
                          " states but there are " + std::to_string(m) +
                          " inputs (a complex mode counts twice)");
-  const double sign = factors->signature()[blocks[chosen.front()].start];
+  sign = factors.signature()[blocks[chosen.front()].start];
   for (int index : chosen)
-    if (factors->signature()[blocks[index].start] != sign)
+    if (factors.signature()[blocks[index].start] != sign)
       throw InputError(
           "", "modes",
           "the controlled modes mix periodic and antiperiodic factors; choose modes of one kind");
-  result.controlled_modes = chosen;
+  return chosen;
+}
 
-  // E_c: the rows of the controlled modal coordinates; ΔJ = J'_c − J_c.
-  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m, n), J_c = Eigen::MatrixXd::Zero(m, m);
-  Eigen::Index row = 0;
-  for (int index : chosen) {
-    const ModalBlock& b = blocks[index];
-    E.block(row, b.start, b.size, b.size).setIdentity();
-    J_c.block(row, row, b.size, b.size) = factors->J().block(b.start, b.start, b.size, b.size);
-    row += b.size;
+// K_x(t) = G_c⁻¹(t) ΔJ E_c F⁻¹(t), G_c = E_c F⁻¹ B, with E_c the rows of the controlled modal
+// coordinates and ΔJ = J'_c − J_c.
+struct ModalGain {
+  std::shared_ptr<const FloquetFactors> factors;
+  PeriodicMatrix B;
+  Eigen::MatrixXd E, delta;
+
+  ModalGain(std::shared_ptr<const FloquetFactors> f, PeriodicMatrix b,
+            const std::vector<int>& chosen, const Eigen::MatrixXd& J_wanted)
+      : factors(std::move(f)), B(std::move(b)) {
+    const Eigen::Index m = J_wanted.rows(), n = factors->J().rows();
+    E = Eigen::MatrixXd::Zero(m, n);
+    Eigen::MatrixXd J_c = Eigen::MatrixXd::Zero(m, m);
+    Eigen::Index row = 0;
+    for (int index : chosen) {
+      const ModalBlock& b = factors->blocks()[index];
+      E.block(row, b.start, b.size, b.size).setIdentity();
+      J_c.block(row, row, b.size, b.size) = factors->J().block(b.start, b.start, b.size, b.size);
+      row += b.size;
+    }
+    delta = J_wanted - J_c;
   }
-  const Eigen::MatrixXd delta = J_wanted - J_c;
-
-  // K_x(t) = G_c⁻¹(t) ΔJ E_c F⁻¹(t), G_c = E_c F⁻¹ B.
-  const PeriodicMatrix Bcopy = B;
-  auto gain_at = [factors, Bcopy, E, delta](double t) -> Eigen::MatrixXd {
+  Eigen::MatrixXd G_c(double t) const { return E * factors->F(t).inverse() * B(t); }
+  Eigen::MatrixXd operator()(double t) const {
     const Eigen::MatrixXd Finv = factors->F(t).inverse();
-    const Eigen::MatrixXd Gc = E * Finv * Bcopy(t);
+    const Eigen::MatrixXd Gc = E * Finv * B(t);
     return Gc.partialPivLu().solve(delta * E * Finv);
-  };
+  }
+};
 
-  // Conditioning of G_c over the whole period: min_t σ_min(G_c(t)) / max_t σ_max(G_c(t)), at every
-  // step point and midpoint of the factor grid. (The pointwise ratio σ_min/σ_max alone would miss
-  // a G_c that shrinks to zero as a whole, e.g. any 1×1 G_c.)
-  const int steps = factors->steps();
+// Conditioning of G_c over the whole period: min_t σ_min(G_c(t)) / max_t σ_max(G_c(t)), at every
+// step point and midpoint of the factor grid. (The pointwise ratio σ_min/σ_max alone would miss
+// a G_c that shrinks to zero as a whole, e.g. any 1×1 G_c.) Throws when it is below the limit.
+void check_conditioning(const ModalGain& gain, double P, int steps, double limit,
+                        PlacementResult& result) {
   double smallest = INFINITY, largest_singular = 0.0;
   for (int k = 0; k < 2 * steps; ++k) {
     const double t = P * k / (2.0 * steps);
-    const Eigen::MatrixXd Gc = E * factors->F(t).inverse() * B(t);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Gc);
-    largest_singular = std::max(largest_singular, svd.singularValues()(0));
-    if (svd.singularValues()(m - 1) < smallest)
-      smallest = svd.singularValues()(m - 1), result.conditioning_time = t;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(gain.G_c(t));
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    largest_singular = std::max(largest_singular, sigma(0));
+    if (sigma(sigma.size() - 1) < smallest)
+      smallest = sigma(sigma.size() - 1), result.conditioning_time = t;
   }
   result.conditioning = largest_singular > 0.0 ? smallest / largest_singular : 0.0;
-  if (!(result.conditioning >= options.min_conditioning)) {
-    std::ostringstream why;
-    why.precision(4);
-    why << "G_c(t) = E_c F^-1(t) B(t) is singular near t = " << result.conditioning_time
-        << " s (phase " << 2.0 * pi * result.conditioning_time / P
-        << " rad; sigma_min/sigma_max = " << result.conditioning
-        << "): the inputs cannot move the chosen modes there; choose other modes or inputs";
-    throw NumericalError(why.str());
-  }
+  if (result.conditioning >= limit) return;
+  std::ostringstream why;
+  why.precision(4);
+  why << "G_c(t) = E_c F^-1(t) B(t) is singular near t = " << result.conditioning_time
+      << " s (phase " << 2.0 * pi * result.conditioning_time / P
+      << " rad; sigma_min/sigma_max = " << result.conditioning
+      << "): the inputs cannot move the chosen modes there; choose other modes or inputs";
+  throw NumericalError(why.str());
+}
 
-  result.gain = PeriodicMatrix::callable(P, m, n, gain_at);
+// The gain on the table grid, and its harmonic fit from the step points with the residual at
+// the step midpoints.
+void tabulate_gain(const std::function<Eigen::MatrixXd(double)>& gain, double P, int steps,
+                   const PlacementOptions& options, PlacementResult& result) {
   for (int k = 0; k < options.grid; ++k) {
     result.grid_times.push_back(P * k / options.grid);
-    result.gains.push_back(gain_at(result.grid_times.back()));
+    result.gains.push_back(gain(result.grid_times.back()));
   }
-  // Harmonic fit of K_x from its values at the step points; residual at the midpoints.
   std::vector<Eigen::MatrixXd> samples;
-  for (int k = 0; k < steps; ++k)
-    samples.push_back(gain_at(P * k / steps));
-  const PeriodicMatrix interpolant =
-      PeriodicMatrix::sampled(P, samples, Interpolation::trigonometric);
-  std::vector<Harmonic> terms;
-  for (const Harmonic& h : interpolant.harmonics())
-    if (h.order <= options.harmonics) terms.push_back(h);
-  result.gain_fit = PeriodicMatrix::harmonic(P, interpolant.constant_term(), terms);
-  double largest = 0.0, deviation = 0.0;
+  std::vector<double> midpoints;
   for (int k = 0; k < steps; ++k) {
-    const double t = P * (k + 0.5) / steps;
-    const Eigen::MatrixXd K = gain_at(t);
-    largest = std::max(largest, K.norm());
-    deviation = std::max(deviation, (K - result.gain_fit(t)).norm());
+    samples.push_back(gain(P * k / steps));
+    midpoints.push_back(P * (k + 0.5) / steps);
   }
-  result.gain_fit_residual = largest > 0.0 ? deviation / largest : 0.0;
+  result.gain_fit = truncated_harmonic_fit(P, samples, options.harmonics);
+  result.gain_fit_residual = relative_fit_residual(result.gain_fit, gain, midpoints);
+}
 
-  // Expected closed loop: the requested exponents (shifted by iπ/P for antiperiodic modes, whose
-  // multipliers keep their sign) and the ignored modes' exponents.
+// Expected closed loop: the requested exponents (shifted by iπ/P for antiperiodic modes, whose
+// multipliers keep their sign) and the ignored modes' exponents, principal values, sorted.
+Eigen::VectorXcd expected_exponents(const FloquetFactors& factors, const PlacementRequest& request,
+                                    const std::vector<int>& chosen, double sign) {
+  const double P = factors.period();
   std::vector<std::complex<double>> expected;
   const double shift = sign < 0.0 ? pi / P : 0.0;
   for (const auto& z : request.exponents)
-    expected.push_back(principal({z.real(), z.imag() + shift}, P));
+    expected.push_back(principal_exponent({z.real(), z.imag() + shift}, P));
+  const std::vector<ModalBlock>& blocks = factors.blocks();
   for (std::size_t k = 0; k < blocks.size(); ++k) {
-    if (taken[k]) continue;
-    const ModalBlock& b = blocks[k];
-    expected.push_back(principal(b.exponent, P));
-    if (b.size == 2) expected.push_back(principal(std::conj(b.exponent), P));
+    if (std::find(chosen.begin(), chosen.end(), static_cast<int>(k)) != chosen.end()) continue;
+    expected.push_back(principal_exponent(blocks[k].exponent, P));
+    if (blocks[k].size == 2)
+      expected.push_back(principal_exponent(std::conj(blocks[k].exponent), P));
   }
-  result.expected =
+  Eigen::VectorXcd values =
       Eigen::Map<Eigen::VectorXcd>(expected.data(), static_cast<Eigen::Index>(expected.size()));
-  sort_exponents(result.expected);
+  sort_exponents(values);
+  return values;
+}
 
-  // The proof: exponents of A + B K_x by the monodromy engine.
-  const PeriodicMatrix Acopy = A, gain = result.gain;
-  const auto closed = PeriodicMatrix::callable(P, n, n, [Acopy, Bcopy, gain](double t) {
-    return Eigen::MatrixXd(Acopy(t) + Bcopy(t) * gain(t));
+// The proof: exponents of A + B K_x by the monodromy engine, paired with the expected ones.
+void verify_closed_loop(const PeriodicMatrix& A, const PeriodicMatrix& B, PlacementResult& result) {
+  const double P = A.period();
+  const PeriodicMatrix gain = result.gain;
+  const auto closed = PeriodicMatrix::callable(P, A.rows(), A.rows(), [A, B, gain](double t) {
+    return Eigen::MatrixXd(A(t) + B(t) * gain(t));
   });
   result.achieved = poincare_exponents(closed).exponents;
-  const double w = 2.0 * pi / P;
-  std::vector<bool> matched(static_cast<std::size_t>(result.expected.size()), false);
-  for (Eigen::Index i = 0; i < result.achieved.size(); ++i) {
-    double best = INFINITY;
-    Eigen::Index best_j = -1;
-    for (Eigen::Index j = 0; j < result.expected.size(); ++j) {
-      if (matched[j]) continue;
-      const double d =
-          std::hypot(result.achieved[i].real() - result.expected[j].real(),
-                     std::remainder(result.achieved[i].imag() - result.expected[j].imag(), w));
-      if (d < best) best = d, best_j = j;
-    }
-    if (best_j >= 0) matched[best_j] = true;
-    result.largest_deviation = std::max(result.largest_deviation, best);
-  }
+  result.largest_deviation =
+      largest_pairing_distance(result.expected, result.achieved, 2.0 * pi / P);
   if (result.largest_deviation > 1e-6)
-    result.warnings.push_back("closed-loop exponents deviate from the requested ones by up to " +
-                              text(result.largest_deviation) + " 1/s");
+    result.warn("closed-loop exponents deviate from the requested ones by up to " +
+                text(result.largest_deviation) + " 1/s");
+}
+
+}  // namespace
+
+bool PlacementOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .nested(factors)
+      .require(grid >= 1, "grid", "must be ≥ 1")
+      .require(harmonics >= 0, "harmonics", "must be ≥ 0")
+      .require(min_conditioning >= 0.0, "min_conditioning", "must be ≥ 0")
+      .ok();
+}
+
+std::string PlacementResult::brief_report() const {
+  return status_report() + ": " + std::to_string(controlled_modes.size()) +
+         " modes placed, largest deviation " + format_number(largest_deviation) +
+         " 1/s, conditioning " + format_number(conditioning);
+}
+
+PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B,
+                                const PlacementRequest& request, const PlacementOptions& options) {
+  validate_request(A, B, request, options);
+  const Eigen::MatrixXd J_wanted = requested_block_matrix(request.exponents);
+  const double P = A.period();
+
+  auto factors =
+      std::make_shared<const FloquetFactors>(compute_floquet_factors(A, options.factors));
+  if (!factors->is_modal())
+    throw NumericalError(
+        "the monodromy is nearly defective, so no modal (block-diagonal) J exists: " +
+        factors->warnings.front());
+
+  PlacementResult result;
+  result.J = factors->J();
+  result.J_controlled = J_wanted;
+  result.warnings = factors->warnings;
+  double sign = 1.0;
+  result.controlled_modes = controlled_modes(*factors, request, B.cols(), sign);
+
+  const ModalGain gain(factors, B, result.controlled_modes, J_wanted);
+  check_conditioning(gain, P, factors->steps(), options.min_conditioning, result);
+  result.gain = PeriodicMatrix::callable(P, B.cols(), A.rows(), gain);
+  tabulate_gain(gain, P, factors->steps(), options, result);
+  result.expected = expected_exponents(*factors, request, result.controlled_modes, sign);
+  verify_closed_loop(A, B, result);
   return result;
 }
 

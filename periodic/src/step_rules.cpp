@@ -4,6 +4,8 @@
 
 #include "floquet/errors.hpp"
 #include "floquet/linalg/expm.hpp"
+#include "floquet/status.hpp"
+#include "kernel_boundary.hpp"
 #include "step_rule_implementations.hpp"
 
 namespace floquet {
@@ -21,7 +23,7 @@ double exponential_of(const Eigen::MatrixXd& omega, double t0, double t1,
     throw NumericalError("the Magnus exponent of the step [" + std::to_string(t0) + ", " +
                          std::to_string(t1) +
                          "] s is not finite (A(t) too large for double precision?)");
-  linalg::expm_into(omega, transition, w.expm);
+  detail::translate_kernel_errors([&] { linalg::expm_into(omega, transition, w.expm); });
   return norm;
 }
 
@@ -121,6 +123,15 @@ class Magnus6Stepper final : public ExponentialStepper {
 };
 
 }  // namespace
+
+bool StepRuleOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .require(relative_tolerance > 0.0 && std::isfinite(relative_tolerance), "relative_tolerance",
+               "must be a finite number > 0")
+      .require(absolute_tolerance > 0.0 && std::isfinite(absolute_tolerance), "absolute_tolerance",
+               "must be a finite number > 0")
+      .ok();
+}
 
 StepTransition Stepper::step(double t0, double t1) const {
   StepWorkspace workspace;

@@ -67,7 +67,7 @@ TEST(Exponents, TimeInvariantSystemGivesEigenvalues) {
   const double P = 1.3;
   const ExponentResult r = poincare_exponents(PeriodicMatrix::constant(P, A0));
   EXPECT_LE(relative_exponent_error(r.exponents, linalg::eigenvalues(A0), P), 1e-10);
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged());
   EXPECT_EQ(r.stability, Stability::unstable);  // eigenvalue ≈ +0.4
 }
 
@@ -181,7 +181,7 @@ TEST(Exponents, LyapunovTransformedSystemsKeepTheirExponents) {
 TEST(Exponents, TwelveStateVehicleExampleMatchesItsLtiSystem) {
   const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
   const ExponentResult r = poincare_exponents(m.A);
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged());
   EXPECT_LE(
       relative_exponent_error(
           r.exponents, linalg::eigenvalues(floquet::examples::vehicle_lti_matrix()), m.period),
@@ -247,7 +247,7 @@ TEST(Exponents, ErrorEstimateTracksTheActualError) {
   exact << 0.5, -1.0;
   for (int steps : {48, 96}) {
     ExponentOptions options;
-    options.steps = steps;
+    options.stepping.steps = steps;
     const ExponentResult r = poincare_exponents(m.A, options);
     EXPECT_EQ(r.steps, steps);
     const double actual = relative_exponent_error(r.exponents, exact, m.period);
@@ -275,7 +275,7 @@ TEST(Exponents, AutomaticEstimateIsHonestOnModelsWithKnownExponents) {
     const Model m = load_model(examples_dir() / file);
     for (StepRule rule : {StepRule::magnus4, StepRule::magnus6}) {
       ExponentOptions options;
-      options.rule = rule;
+      options.stepping.rule = rule;
       const ExponentResult r = poincare_exponents(m.A, options);
       const double actual = relative_exponent_error(r.exponents, exact, m.period);
       EXPECT_LE(actual, options.tolerance) << to_string(rule);
@@ -290,7 +290,7 @@ TEST(Exponents, StepCapGivesAWarning) {
   options.tolerance = 1e-15;
   options.max_steps = 256;
   const ExponentResult r = poincare_exponents(m.A, options);
-  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.converged());
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("step cap"), std::string::npos);
   EXPECT_LE(r.steps, 256);
@@ -299,9 +299,9 @@ TEST(Exponents, StepCapGivesAWarning) {
 TEST(Exponents, ResultsDoNotDependOnTheThreadCount) {
   const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
   ExponentOptions one, two;
-  one.steps = two.steps = 512;  // enough work for two threads to be used
-  one.threads = 1;
-  two.threads = 2;
+  one.stepping.steps = two.stepping.steps = 512;  // enough work for two threads to be used
+  one.stepping.threads = 1;
+  two.stepping.threads = 2;
   const ExponentResult a = poincare_exponents(m.A, one), b = poincare_exponents(m.A, two);
   EXPECT_EQ(a.steps, b.steps);
   for (Eigen::Index i = 0; i < a.exponents.size(); ++i)
@@ -324,7 +324,7 @@ TEST(Exponents, RejectsBadRequests) {
   bad_tolerance.tolerance = 0.0;
   EXPECT_THROW(poincare_exponents(A, bad_tolerance), InputError);
   ExponentOptions bad_steps;
-  bad_steps.steps = -3;
+  bad_steps.stepping.steps = -3;
   EXPECT_THROW(poincare_exponents(A, bad_steps), InputError);
   EXPECT_THROW(poincare_exponents(PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Zero(2, 3))),
                InputError);

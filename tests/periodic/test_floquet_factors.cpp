@@ -63,7 +63,7 @@ double exponent_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double
 }
 
 void expect_valid_factors(const PeriodicMatrix& A, FactorPeriodicity expected) {
-  const FloquetFactors f(A);
+  const FloquetFactors f = compute_floquet_factors(A);
   EXPECT_EQ(f.periodicity(), expected);
   EXPECT_LT(factorization_error(A, f), 1e-10);
   EXPECT_LT(f.closure_residual(), 1e-10);
@@ -73,7 +73,7 @@ void expect_valid_factors(const PeriodicMatrix& A, FactorPeriodicity expected) {
   EXPECT_LT((f.F(2.0 * A.period()) - f.F0()).norm() / f.F0().norm(), 1e-10);
   // The exponents of J are the Poincaré exponents.
   EXPECT_LT(exponent_gap(f.exponents(), poincare_exponents(A).exponents, A.period()), 1e-10);
-  EXPECT_FALSE(f.used_logarithm_fallback());
+  EXPECT_TRUE(f.is_modal());
 }
 
 TEST(FloquetFactors, FactorizeTheExampleModels) {
@@ -100,7 +100,7 @@ TEST(FloquetFactors, ZhouHagiwaraNegativeMultipliersGiveRealAntiperiodicFactors)
   S << 0.0, -0.5, -0.5, 0.0;
   const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, S}});
   expect_valid_factors(A, FactorPeriodicity::antiperiodic);
-  const FloquetFactors f(A);
+  const FloquetFactors f = compute_floquet_factors(A);
   const Eigen::VectorXcd mu = f.exponents();
   EXPECT_NEAR(mu[0].real(), -1.0, 1e-10);
   EXPECT_NEAR(mu[1].real(), -2.0, 1e-10);
@@ -117,7 +117,7 @@ TEST(FloquetFactors, EqualNegativeMultipliersPairIntoAPeriodicBlock) {
   A0 << -0.1, pi / P, -pi / P, -0.1;
   const auto A = PeriodicMatrix::constant(P, A0);
   expect_valid_factors(A, FactorPeriodicity::periodic);
-  const FloquetFactors f(A);
+  const FloquetFactors f = compute_floquet_factors(A);
   ASSERT_EQ(f.blocks().size(), 1u);
   EXPECT_EQ(f.blocks()[0].size, 2);
   EXPECT_NEAR(f.blocks()[0].exponent.imag(), pi / P, 1e-14);
@@ -140,10 +140,10 @@ TEST(FloquetFactors, DefectiveMonodromyFallsBackToTheLogarithm) {
   Eigen::MatrixXd jordan(2, 2);
   jordan << -0.5, 1.0, 0.0, -0.5;
   const auto A = PeriodicMatrix::constant(1.0, jordan);
-  const FloquetFactors f(A);
-  EXPECT_TRUE(f.used_logarithm_fallback());
-  ASSERT_EQ(f.warnings().size(), 1u);
-  EXPECT_NE(f.warnings()[0].find("nearly defective"), std::string::npos);
+  const FloquetFactors f = compute_floquet_factors(A);
+  EXPECT_FALSE(f.is_modal());
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("nearly defective"), std::string::npos);
   EXPECT_LT((f.J() - jordan).norm(), 1e-10);
   EXPECT_LT(factorization_error(A, f), 1e-10);
   EXPECT_EQ(f.F0(), Eigen::MatrixXd::Identity(2, 2));
@@ -157,7 +157,7 @@ TEST(FloquetFactors, InverseFitReproducesTheInverseToItsReportedResidual) {
     for (int harmonics : {1, 3, 12}) {
       FloquetFactorOptions options;
       options.harmonics = harmonics;
-      const FloquetFactors f(m.A, options);
+      const FloquetFactors f = compute_floquet_factors(m.A, options);
       double largest = 0.0, deviation = 0.0;
       for (int i = 0; i < 9; ++i) {
         const double t = f.fit_period() * (0.0317 + 0.1093 * i);  // not on the sample grid
@@ -175,7 +175,7 @@ TEST(FloquetFactors, GridHasTheRequestedPoints) {
   const Model m = load_model(examples_dir() / "damped-mathieu.yaml");
   FloquetFactorOptions options;
   options.grid = 10;
-  const FloquetFactors f(m.A, options);
+  const FloquetFactors f = compute_floquet_factors(m.A, options);
   ASSERT_EQ(f.grid_times().size(), 10u);
   EXPECT_EQ(f.steps() % 10, 0);
   for (int k = 0; k < 10; ++k) {
@@ -188,11 +188,11 @@ TEST(FloquetFactors, RejectsBadOptions) {
   const auto A = PeriodicMatrix::constant(1.0, -Eigen::MatrixXd::Identity(2, 2));
   FloquetFactorOptions bad;
   bad.grid = -1;
-  EXPECT_THROW(FloquetFactors(A, bad), InputError);
+  EXPECT_THROW(compute_floquet_factors(A, bad), InputError);
   bad.grid = 0;
   bad.harmonics = -2;
-  EXPECT_THROW(FloquetFactors(A, bad), InputError);
-  EXPECT_THROW(FloquetFactors(PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Zero(2, 3))),
+  EXPECT_THROW(compute_floquet_factors(A, bad), InputError);
+  EXPECT_THROW(compute_floquet_factors(PeriodicMatrix::constant(1.0, Eigen::MatrixXd::Zero(2, 3))),
                InputError);
 }
 

@@ -154,7 +154,7 @@ TEST(Linearize, DriftStatesAreExcludedFromTheShooting) {
     return Eigen::VectorXd(Eigen::Vector3d(x[1], -0.5 * x[1] - x[0] + std::cos(t), 1.0 + x[0]));
   };
   const SteadyState r = periodic_steady_state(s, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged());
   EXPECT_EQ(r.initial_state[2], 0.0);
   // Without the drift flag the defect of X cannot vanish: the shooting reports failure.
   s.drift.clear();

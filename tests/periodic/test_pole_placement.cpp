@@ -25,8 +25,8 @@ Eigen::VectorXcd independent_closed_loop(const PeriodicMatrix& A, const Periodic
     return Eigen::MatrixXd(A(t) + B(t) * K(t));
   });
   ExponentOptions options;
-  options.rule = StepRule::magnus4;
-  options.steps = steps;
+  options.stepping.rule = StepRule::magnus4;
+  options.stepping.steps = steps;
   return poincare_exponents(closed, options).exponents;
 }
 

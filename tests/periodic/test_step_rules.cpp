@@ -101,8 +101,8 @@ TEST(StepRules, MagnusRulesKeepHamiltonianMultipliersReciprocal) {
     for (StepRule rule : {StepRule::midpoint, StepRule::magnus4, StepRule::magnus6}) {
       SCOPED_TRACE(std::string(file) + " " + to_string(rule));
       ExponentOptions options;
-      options.rule = rule;
-      options.steps = 40;
+      options.stepping.rule = rule;
+      options.stepping.steps = 40;
       const ExponentResult r = poincare_exponents(m.A, options);
       EXPECT_NEAR(std::abs(r.multipliers[0] * r.multipliers[1]), 1.0, 1e-13);
     }
@@ -114,8 +114,8 @@ TEST(StepRules, LiouvilleHoldsForEveryRule) {
   for (StepRule rule : all_step_rules()) {
     SCOPED_TRACE(to_string(rule));
     ExponentOptions options;
-    options.rule = rule;
-    options.steps = 512;
+    options.stepping.rule = rule;
+    options.stepping.steps = 512;
     const ExponentResult r = poincare_exponents(m.A, options);
     const double allowed = std::max(1e-12, 4.0 * r.absolute_error_estimate);
     EXPECT_NEAR(r.sum_exponents, r.mean_trace, allowed);
@@ -155,8 +155,8 @@ TEST(StepRules, PimAndMagnus6AgreeOnTheTwelveStateModelToPimRichardsonAccuracy) 
   const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
   auto run = [&](StepRule rule, int steps) {
     ExponentOptions options;
-    options.rule = rule;
-    options.steps = steps;
+    options.stepping.rule = rule;
+    options.stepping.steps = steps;
     return poincare_exponents(m.A, options);
   };
   const ExponentResult m6 = poincare_exponents(m.A);

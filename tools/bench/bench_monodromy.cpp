@@ -226,7 +226,7 @@ void bench(const Case& c, bool quick) {
   ExponentResult r;
   const double t_default = median_seconds([&] { r = poincare_exponents(A); }, 0.5, 500);
   ExponentOptions single;
-  single.threads = 1;
+  single.stepping.threads = 1;
   const double t_single = median_seconds([&] { poincare_exponents(A, single); }, 0.5, 500);
   const double default_error = relative_error(r.exponents, c.exact, A.period());
   std::printf(

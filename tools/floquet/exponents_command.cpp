@@ -52,7 +52,7 @@ void print_table(const Model& model, const ExponentResult& r, double tolerance) 
               r.period);
   std::printf("method: %s, steps: %d, error estimate: %.2e (tolerance %.1e)%s\n\n",
               to_string(r.rule).c_str(), r.steps, r.error_estimate, tolerance,
-              r.converged ? "" : "  NOT CONVERGED");
+              r.converged() ? "" : "  NOT CONVERGED");
   std::printf("  %3s  %-36s %-18s %-40s %s\n", "#", "multiplier", "|multiplier|", "exponent (1/s)",
               "verdict");
   for (Eigen::Index i = 0; i < r.exponents.size(); ++i) {
@@ -80,7 +80,7 @@ void print_json(const Model& model, const ExponentResult& r, double tolerance) {
   w.key("error_estimate").value(r.error_estimate);
   w.key("absolute_error_estimate").value(r.absolute_error_estimate);
   w.key("tolerance").value(tolerance);
-  w.key("converged").value(r.converged);
+  w.key("converged").value(r.converged());
   w.key("multipliers");
   write_complex_list(w, r.multipliers);
   w.key("log_multipliers");
@@ -124,8 +124,8 @@ Action add_exponents_command(CLI::App& app) {
   return [args]() {
     const Model model = load_model(args->model);
     ExponentOptions options;
-    options.rule = parse_step_rule(args->method);
-    options.steps = args->steps;
+    options.stepping.rule = parse_step_rule(args->method);
+    options.stepping.steps = args->steps;
     options.tolerance = args->tolerance;
     options.max_steps = args->max_steps;
     const ExponentResult result = poincare_exponents(model.A, options);

@@ -65,9 +65,9 @@ std::string factors_json(const Model& model, const FloquetFactors& f) {
   w.key("residual").value(f.inverse_fit_residual());
   write_harmonic_terms(w, f.inverse_fit());
   w.end_object();
-  w.key("fallback_logarithm").value(f.used_logarithm_fallback());
+  w.key("fallback_logarithm").value(!f.is_modal());
   w.key("warnings");
-  write_string_list(w, f.warnings());
+  write_string_list(w, f.warnings);
   w.end_object();
   return w.str() + "\n";
 }
@@ -98,13 +98,13 @@ Action add_factors_command(CLI::App& app) {
     options.harmonics = args->harmonics;
     options.steps = args->steps;
     options.tolerance = args->tolerance;
-    const FloquetFactors factors(model.A, options);
+    const FloquetFactors factors = compute_floquet_factors(model.A, options);
     write_file_atomically(args->out, factors_json(model, factors));
     std::cout << "factors of " << (model.name.empty() ? args->model : model.name)
               << ": periodicity " << to_string(factors.periodicity()) << ", " << factors.steps()
               << " steps, F^-1 fit residual " << factors.inverse_fit_residual() << ", written to "
               << args->out << "\n";
-    for (const std::string& warning : factors.warnings())
+    for (const std::string& warning : factors.warnings)
       std::cerr << "floquet: warning: " << warning << "\n";
     return 0;
   };

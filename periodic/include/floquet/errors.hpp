@@ -1,4 +1,7 @@
-// The two kinds of failure the periodic layer reports by exception.
+// The project's exception hierarchy: floquet::Error, and its two kinds of failure, InputError (exit
+// code 2 in the CLIs) and NumericalError (exit code 1). The kernels of lib/ throw their own
+// linalg::LinalgError and std::invalid_argument; the periodic layer translates them at its
+// boundary (translate_kernel_errors), so callers above it see only these types.
 #pragma once
 
 #include <stdexcept>
@@ -6,9 +9,15 @@
 
 namespace floquet {
 
+// Base of every exception the periodic and vehicle layers throw.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
 // Bad input: a malformed model file, wrong dimensions, a non-finite number, an impossible request.
 // what() is one line: "FILE:LINE: FIELD: REASON" (parts that are unknown are left out).
-class InputError : public std::runtime_error {
+class InputError : public Error {
  public:
   InputError(std::string file, std::string field, std::string reason, int line = 0);
   const std::string& file() const { return file_; }
@@ -22,9 +31,9 @@ class InputError : public std::runtime_error {
 };
 
 // A numerical method could not deliver a trustworthy result (non-convergence, non-finite values).
-class NumericalError : public std::runtime_error {
+class NumericalError : public Error {
  public:
-  explicit NumericalError(const std::string& what) : std::runtime_error(what) {}
+  explicit NumericalError(const std::string& what) : Error(what) {}
 };
 
 }  // namespace floquet

@@ -8,7 +8,9 @@
 
 #include <Eigen/Dense>
 
+#include "floquet/monodromy.hpp"
 #include "floquet/periodic_matrix.hpp"
+#include "floquet/status.hpp"
 #include "floquet/step_rules.hpp"
 
 namespace floquet {
@@ -17,13 +19,13 @@ enum class Stability { stable, marginal, unstable };
 std::string to_string(Stability stability);
 
 struct ExponentOptions {
-  // The default is the 6th-order Magnus rule: at the default tolerance it needs several times fewer
-  // steps than magnus4 for about 1.3 times the work per step (see the README's benchmark).
-  StepRule rule = StepRule::magnus6;
-  // Steps over one period. 0: automatic — start from a count that keeps h·sup‖A‖₂ ≤ 2.5 and
-  // resolves the highest harmonic, and double until error_estimate ≤ tolerance (or max_steps is
-  // reached: then a warning and converged = false).
-  int steps = 0;
+  // How each run steps (rule, threads, npass tolerances). The default rule is the 6th-order Magnus
+  // rule: at the default tolerance it needs several times fewer steps than magnus4 for about 1.3
+  // times the work per step (see the README's benchmark). stepping.steps = 0 (the default):
+  // automatic — start from a count that keeps h·sup‖A‖₂ ≤ 2.5 and resolves the highest harmonic,
+  // and double until error_estimate ≤ tolerance (or max_steps is reached: then a warning and
+  // status not_converged). stepping.steps = N: N steps, the 2N run supplies the estimate.
+  SteppingOptions stepping{StepRule::magnus6, 0, 0, {}};
   double tolerance = 1e-10;  // relative, see ExponentResult::error_estimate
   int max_steps = 1 << 16;
   // Consecutive step factors are multiplied together while the condition number of the group is
@@ -32,11 +34,12 @@ struct ExponentOptions {
   // An exponent whose real part is within max(marginal_tolerance·scale, 10·absolute error
   // estimate) of zero is "marginal" (scale as in error_estimate).
   double marginal_tolerance = 1e-9;
-  int threads = 0;               // as SteppingOptions::threads
-  StepRuleOptions rule_options;  // tolerances of the npass rule
+
+  // False with the reason ("field: reason") in *why when an option is out of range.
+  bool is_valid(std::string* why) const;
 };
 
-struct ExponentResult {
+struct ExponentResult : Outcome {
   double period = 0.0;  // P (s)
   Eigen::Index dimension = 0;
   StepRule rule = StepRule::magnus6;
@@ -56,14 +59,17 @@ struct ExponentResult {
   int factors_used = 0;         // matrices handed to the periodic Schur form after grouping
   double error_estimate = 0.0;  // max_i |ω_i(m) − ω_i(2m)| / scale, scale = max(max_i |ω_i|, 1/P)
   double absolute_error_estimate = 0.0;  // the same without the division by scale (1/s)
-  bool converged = true;                 // error_estimate ≤ tolerance
-  std::vector<std::string> warnings;
+  // status: converged when error_estimate ≤ tolerance, not_converged when the step cap was
+  // reached first; warnings also report a failed Liouville check.
+
+  // "converged: 12 exponents (stable), 24 steps, error estimate 2.6e-11"
+  std::string brief_report() const;
 };
 
 // Multipliers and exponents of A (square) with an error estimate from a second run at twice the
 // steps. With options.steps = 0 the result is that of the finer run; with options.steps = N it is
 // that of the run with N steps (the 2N run only supplies the estimate). Throws InputError for a
-// non-square A or bad options, NumericalError if the stepping or the periodic Schur form fails.
+// non-square A or invalid options, NumericalError if the stepping or the periodic Schur form fails.
 ExponentResult poincare_exponents(const PeriodicMatrix& A, const ExponentOptions& options = {});
 
 // The log-multipliers ln Θ_i of the product factors.back() ⋯ factors.front(), by periodic Schur,

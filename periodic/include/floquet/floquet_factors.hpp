@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "floquet/periodic_matrix.hpp"
+#include "floquet/status.hpp"
 #include "floquet/step_rules.hpp"
 
 namespace floquet {
@@ -31,6 +32,8 @@ struct FloquetFactorOptions {
   // The eigenvector basis is used while its 2-norm condition number is at most this; beyond it
   // the monodromy is treated as (nearly) defective and J = logm(M)/P, F(0) = I are used.
   double defective_condition = 1e8;
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 // One diagonal block of J (a mode): rows/columns [start, start + size), size 1 or 2.
@@ -40,16 +43,25 @@ struct ModalBlock {
   std::complex<double> exponent;  // the block's exponent (positive imaginary part for a pair)
 };
 
-class FloquetFactors {
- public:
-  // Factors of A (square), computed on a uniform step grid. Throws InputError for bad options,
-  // NumericalError when the stepping fails.
-  FloquetFactors(const PeriodicMatrix& A, const FloquetFactorOptions& options = {});
+class FloquetFactors;
 
+// Factors of A (square), computed on a uniform step grid. Throws InputError for invalid options
+// or a non-uniform breakpoint grid, NumericalError when the stepping fails. When the monodromy is
+// nearly defective, J = logm(M)/P and F(0) = I are used instead of the eigenvector basis: then
+// is_modal() is false and a warning says so.
+FloquetFactors compute_floquet_factors(const PeriodicMatrix& A,
+                                       const FloquetFactorOptions& options = {});
+
+// The result of compute_floquet_factors(): J, F(t) on the grid and at any t, the F⁻¹ fit, and the
+// status and warnings (Outcome).
+class FloquetFactors : public Outcome {
+ public:
   double period() const { return A_.period(); }
   const Eigen::MatrixXd& J() const { return J_; }
   const Eigen::MatrixXd& F0() const { return grid_F_.front(); }
-  const std::vector<ModalBlock>& blocks() const { return blocks_; }  // empty after the fallback
+  // J block-diagonal in the modes of blocks(); false after the logarithm fallback.
+  bool is_modal() const { return !blocks_.empty(); }
+  const std::vector<ModalBlock>& blocks() const { return blocks_; }  // empty unless modal
   FactorPeriodicity periodicity() const { return periodicity_; }
   const Eigen::VectorXd& signature() const { return signature_; }  // diagonal of D
   // eig(J) as principal values (imaginary parts in (−π/P, π/P]), sorted as poincare_exponents().
@@ -71,14 +83,18 @@ class FloquetFactors {
   double inverse_fit_residual() const { return inverse_fit_residual_; }
 
   double eigenvector_condition() const { return eigenvector_condition_; }  // of F(0)
-  bool used_logarithm_fallback() const { return fallback_; }
   double closure_residual() const { return closure_residual_; }  // ‖F(P) − F(0)D‖ / ‖F(0)‖
   int steps() const { return steps_; }
-  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // "converged: 12 modes (periodic), 48 steps, F^-1 fit residual 3.1e-09"
+  std::string brief_report() const;
 
  private:
+  friend FloquetFactors compute_floquet_factors(const PeriodicMatrix&, const FloquetFactorOptions&);
+  friend struct FloquetFactorsBuilder;
+  FloquetFactors() = default;
+
   PeriodicMatrix A_;
-  StepRule rule_;
   Eigen::MatrixXd J_;
   std::vector<ModalBlock> blocks_;
   FactorPeriodicity periodicity_ = FactorPeriodicity::periodic;
@@ -91,10 +107,8 @@ class FloquetFactors {
   PeriodicMatrix inverse_fit_;
   double inverse_fit_residual_ = 0.0;
   double eigenvector_condition_ = 0.0;
-  bool fallback_ = false;
   double closure_residual_ = 0.0;
   int steps_ = 0;
-  std::vector<std::string> warnings_;
 };
 
 }  // namespace floquet

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "floquet/periodic_matrix.hpp"
+#include "floquet/status.hpp"
 
 namespace floquet {
 
@@ -33,14 +34,19 @@ struct SteadyStateOptions {
   double relative_tolerance = 1e-12;  // of the RKF 7(8) integrator
   double absolute_tolerance = 1e-14;
   std::function<void(const std::string&)> progress;  // one line per stage; empty: silent
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
-struct SteadyState {
+struct SteadyState : Outcome {
   Eigen::VectorXd initial_state;  // x*(0)
   double residual = 0.0;          // the tolerance's measure at the returned state
   int newton_iterations = 0;
   Eigen::MatrixXd monodromy;  // ∂x(P)/∂x(0) at x*(0) (finite differences), all states
-  bool converged = false;
+  // status: converged (a shooting that does not converge throws NumericalError)
+
+  // "converged: periodicity defect 3e-13 after 4 Newton iterations"
+  std::string brief_report() const;
 };
 
 // The periodic steady state by warm-up integration followed by damped Newton shooting on
@@ -72,9 +78,11 @@ struct LinearizationOptions {
   // Called with a one-line description at each stage (warm-up, every Newton iteration, the
   // Jacobians, the aliasing check); empty: silent. The library itself never prints.
   std::function<void(const std::string&)> progress;
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
-struct Linearization {
+struct Linearization : Outcome {
   SteadyState steady_state;
   std::vector<double> phase_times;         // t_i
   std::vector<Eigen::VectorXd> orbit;      // x*(t_i)
@@ -88,7 +96,10 @@ struct Linearization {
   // Largest change of the kept coefficients when the phases are doubled, relative to
   // max(‖Ā‖, 1): content above N/2 aliases into them when this is not small.
   double aliasing_change = 0.0;
-  std::vector<std::string> warnings;
+  // warnings: too few phases for the harmonics, and aliasing (aliasing_change > 1e-6).
+
+  // "converged: 12 states, 24 phases, 4 harmonics, fit residual 1e-3, aliasing change 2e-9"
+  std::string brief_report() const;
 };
 
 Linearization linearize(const NonlinearSystem& system, const Eigen::VectorXd& guess,

@@ -2,6 +2,7 @@
 // columns of the state-transition matrix carried at once) and the monodromy matrix Φ(P, 0).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -19,6 +20,8 @@ struct SteppingOptions {
                     // callable (it may not be thread-safe). Small problems (m·n³ < 2·10⁵ per
                     // thread) use fewer. Results are bit-identical for every thread count.
   StepRuleOptions rule_options;  // tolerances of the npass rule
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 struct StepFactors {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -97,5 +98,8 @@ class PeriodicMatrix {
   std::shared_ptr<const Function> function_;
   std::vector<double> breakpoints_{0.0};
 };
+
+// Throws InputError("FIELD: must be square, got RxC") unless A is square.
+void require_square(const PeriodicMatrix& A, std::string_view field = "A");
 
 }  // namespace floquet

@@ -14,6 +14,7 @@
 
 #include "floquet/floquet_factors.hpp"
 #include "floquet/periodic_matrix.hpp"
+#include "floquet/status.hpp"
 
 namespace floquet {
 
@@ -31,9 +32,11 @@ struct PlacementOptions {
   int grid = 64;                   // phase points of the gain table over one period
   int harmonics = 8;               // highest order of the K_x(t) harmonic fit
   double min_conditioning = 1e-8;  // smallest acceptable PlacementResult::conditioning
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
-struct PlacementResult {
+struct PlacementResult : Outcome {
   std::vector<int> controlled_modes;  // block indices
   Eigen::MatrixXd J;                  // the open-loop J (real block form)
   Eigen::MatrixXd J_controlled;       // J'_c, the requested real block matrix
@@ -49,7 +52,10 @@ struct PlacementResult {
   Eigen::VectorXcd expected;       // requested ∪ ignored exponents, principal values, sorted
   Eigen::VectorXcd achieved;       // closed-loop exponents from poincare_exponents(A + B K_x)
   double largest_deviation = 0.0;  // max |achieved − expected| (1/s), imaginary parts mod Ω
-  std::vector<std::string> warnings;
+  // warnings: those of the Floquet factors, and a closed loop that misses the request by > 1e-6.
+
+  // "converged: 2 modes placed, largest deviation 3e-11 1/s, conditioning 0.21"
+  std::string brief_report() const;
 };
 
 // Places the exponents; throws InputError for an impossible request (count, conjugates, mode

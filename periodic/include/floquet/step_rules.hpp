@@ -46,6 +46,8 @@ struct StepRuleOptions {
   // Φ, whose columns start as unit vectors).
   double relative_tolerance = 1e-12;
   double absolute_tolerance = 1e-14;
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 // Scratch storage for one thread's steps, reused from step to step so that stepping allocates

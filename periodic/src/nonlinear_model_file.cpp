@@ -1,10 +1,10 @@
 #include "floquet/nonlinear_model_file.hpp"
+#include "floquet/constants.hpp"
 
 #include <muParser.h>
 
 #include <fstream>
 #include <memory>
-#include <numbers>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -146,7 +146,7 @@ class NonlinearReader : public detail::YamlReader {
       p.DefineVar("t", &e->t);
       for (const auto& [name, value] : m.parameters)
         p.DefineConst(name, value);
-      if (!m.parameters.count("pi")) p.DefineConst("pi", std::numbers::pi);
+      if (!m.parameters.count("pi")) p.DefineConst("pi", floquet::pi);
       if (with_states) {
         for (std::size_t i = 0; i < m.states.size(); ++i)
           p.DefineVar(m.states[i], &e->x[i]);

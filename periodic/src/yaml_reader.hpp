@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -17,6 +16,7 @@
 
 #include <Eigen/Dense>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/matrix_market.hpp"
 
@@ -176,7 +176,7 @@ class YamlReader {
       const double w = number(root["omega"], "omega");
       if (w <= 0.0) fail(root["omega"], "omega", "must be > 0, got " + root["omega"].Scalar());
       omega = w;
-      return 2.0 * std::numbers::pi / w;
+      return 2.0 * floquet::pi / w;
     }
     fail(root, "period", "missing (give period in s or omega in rad/s)");
   }

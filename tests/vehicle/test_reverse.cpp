@@ -85,7 +85,7 @@ TEST(AquaReverse, OffsetsPointTheThrustAndImpossibleForcesFallBack) {
     EXPECT_NEAR(m.thrust, 2.0 / 6, 1e-12);
     EXPECT_NEAR(m.axial_speed, 0.3, 1e-12);
   }
-  EXPECT_FALSE(r.any_fallback);
+  EXPECT_TRUE(r.converged());
   aqua::Vector6 up;
   up << 0, 0, -1.2, 0, 0, 0;  // upwards: thrust along −z, λ = ±180°
   for (const aqua::PaddleMotion& m : aqua::reverse_model(p, up, 0.0).paddles)
@@ -94,7 +94,8 @@ TEST(AquaReverse, OffsetsPointTheThrustAndImpossibleForcesFallBack) {
   aqua::Vector6 huge;
   huge << 100.0, 0, 0, 0, 0, 0;
   const aqua::ReverseSolution f = aqua::reverse_model(p, huge, 0.2);
-  EXPECT_TRUE(f.any_fallback);
+  EXPECT_FALSE(f.converged());
+  EXPECT_EQ(f.warnings.size(), 6u);
   for (const aqua::PaddleMotion& m : f.paddles) {
     EXPECT_EQ(m.status, aqua::PaddleMotionStatus::fallback);
     EXPECT_EQ(m.amplitude, p.gait.A0);

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "floquet/constants.hpp"
 #include "run_commands.hpp"
 
 #include "aqua/params.hpp"
@@ -43,6 +44,6 @@ MotorModel motor_model(const ModelOptions& options);
 // "a,b,c" or repeated values → numbers; throws floquet::InputError naming the option.
 std::vector<double> parse_list(const std::vector<std::string>& items, const std::string& option);
 
-constexpr double degrees = 3.141592653589793 / 180.0;
+constexpr double degrees = floquet::pi / 180.0;
 
 }  // namespace aqua::cli

@@ -28,7 +28,7 @@ int run(const ReverseArguments& a) {
     throw InputError("", "--speed", "must be finite and within +-5 m/s");
   const Vector6 force = Eigen::Map<const Vector6>(f.data());
   const ReverseSolution r = reverse_model(parameters, force, a.speed);
-  if (r.any_fallback && !a.allow_fallback)
+  if (!r.converged() && !a.allow_fallback)
     for (int i = 0; i < paddle_count; ++i)
       if (r.paddles[i].status == PaddleMotionStatus::fallback)
         throw InputError("", "--force",
@@ -42,7 +42,7 @@ int run(const ReverseArguments& a) {
     w.key("command").inline_array(r.allocation.command.data(), 6);
     w.key("achieved").inline_array(r.allocation.achieved.data(), 6);
     w.key("allocation_residual").value(r.allocation.residual);
-    w.key("any_fallback").value(r.any_fallback);
+    w.key("any_fallback").value(!r.converged());
     w.key("paddles").begin_array();
     for (int i = 0; i < paddle_count; ++i) {
       const PaddleMotion& m = r.paddles[i];

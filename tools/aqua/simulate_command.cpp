@@ -92,7 +92,7 @@ int run(const SimulateArguments& a, const CLI::App& command) {
       throw InputError("", "--force", "expected six values Fx,Fy,Fz,Mx,My,Mz (N, N m)");
     const Vector6 force = Eigen::Map<const Vector6>(f.data());
     const ReverseSolution at_start = reverse_model(parameters, force, a.initial_speed);
-    if (at_start.any_fallback)
+    if (!at_start.converged())
       for (const PaddleMotion& m : at_start.paddles)
         if (m.status == PaddleMotionStatus::fallback)
           throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);

@@ -7,10 +7,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <numbers>
 #include <vector>
 
 #include "aqua/simulator.hpp"
+#include "floquet/constants.hpp"
 
 namespace {
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
   const aqua::VehicleParameters p = aqua::default_parameters();
   std::array<double, aqua::paddle_count> offsets;
-  offsets.fill(std::numbers::pi / 2);
+  offsets.fill(floquet::pi / 2);
   const aqua::Gait gait = aqua::symmetric_gait(p, p.gait.A0, p.gait.P0, offsets);
   const double target = 300.0;
 

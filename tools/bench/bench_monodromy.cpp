@@ -21,6 +21,7 @@
 #include <string>
 #include <thread>
 
+#include "floquet/constants.hpp"
 #include "floquet/exponents.hpp"
 #include "floquet/linalg/eigen.hpp"
 #include "floquet/model_file.hpp"
@@ -50,7 +51,7 @@ double median_seconds(F&& run, double budget = 0.3, int max_repeats = 200) {
 
 // max_i |computed_i − exact_i| / max(max|exact|, 1/P), pairing nearest (imaginary parts mod Ω).
 double relative_error(const Eigen::VectorXcd& computed, const Eigen::VectorXcd& exact, double P) {
-  const double w = 2.0 * std::numbers::pi / P;
+  const double w = 2.0 * floquet::pi / P;
   double scale = 1.0 / P, worst = 0.0;
   for (Eigen::Index i = 0; i < exact.size(); ++i)
     scale = std::max(scale, std::abs(exact[i]));

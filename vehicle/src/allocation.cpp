@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "aqua/thrust_law.hpp"
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 
 namespace aqua {
 
@@ -176,12 +178,23 @@ ReverseSolution reverse_model(const VehicleParameters& parameters, const Vector6
     const double fz = out.allocation.paddle_forces[6 + i];
     const double thrust = std::hypot(fx, fz);
     // (2.27) with atan2 (erratum 7); an idle paddle keeps the forward offset.
-    const double offset = thrust > 1e-12 ? std::atan2(fx, fz) : 0.5 * 3.141592653589793;
+    const double offset = thrust > 1e-12 ? std::atan2(fx, fz) : 0.5 * floquet::pi;
     out.paddles[i] = solve_paddle_motion(parameters, thrust, surge_speed * std::sin(offset));
     out.paddles[i].offset = offset;
-    out.any_fallback = out.any_fallback || out.paddles[i].status == PaddleMotionStatus::fallback;
+    if (out.paddles[i].status == PaddleMotionStatus::fallback)
+      out.warn(std::string("paddle ") + paddle_names[i] + ": " + out.paddles[i].reason +
+                   " (A0, P0 used)",
+               floquet::Status::not_converged);
   }
   return out;
+}
+
+std::string ReverseSolution::brief_report() const {
+  int optimal = 0;
+  for (const PaddleMotion& m : paddles)
+    optimal += m.status == PaddleMotionStatus::optimal;
+  return status_report() + ": allocation residual " + floquet::format_number(allocation.residual) +
+         ", " + std::to_string(optimal) + " paddles optimal";
 }
 
 }  // namespace aqua

@@ -1,8 +1,8 @@
 #include "aqua/gait.hpp"
+#include "floquet/constants.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 
 #include "floquet/errors.hpp"
@@ -29,7 +29,7 @@ namespace {
 std::string degrees(double radians) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g rad (%.4g deg)", radians,
-                radians * 180.0 / std::numbers::pi);
+                radians * 180.0 / floquet::pi);
   return buffer;
 }
 }  // namespace
@@ -48,7 +48,7 @@ void check_gait(const VehicleParameters& parameters, const Gait& gait) {
                                 "must be within [" + std::to_string(l.period_min) + ", " +
                                     std::to_string(l.period_max) + "] s, got " +
                                     std::to_string(c.period) + " s");
-    if (!std::isfinite(c.offset) || std::abs(c.offset) > 2.0 * std::numbers::pi)
+    if (!std::isfinite(c.offset) || std::abs(c.offset) > 2.0 * floquet::pi)
       throw floquet::InputError("", who + " offset",
                                 "must be finite and within +-360 deg, got " + degrees(c.offset));
     if (!std::isfinite(c.phase)) throw floquet::InputError("", who + " phase", "must be finite");

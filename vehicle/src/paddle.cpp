@@ -6,6 +6,7 @@
 #include <string>
 
 #include "floquet/errors.hpp"
+#include "floquet/status.hpp"
 
 namespace aqua {
 
@@ -38,20 +39,27 @@ void gauss_legendre(int n, double a, double b, std::vector<double>& nodes,
   }
 }
 
+bool PaddleModelOptions::is_valid(std::string* why) const {
+  return floquet::OptionsCheck(why)
+      .require(flexible_passes >= 1, "flexible_passes", "must be >= 1")
+      .require(quadrature != PaddleQuadrature::gauss_legendre ||
+                   (gauss_points >= 1 && gauss_points <= 200),
+               "gauss_points", "must be between 1 and 200")
+      .ok();
+}
+
 PaddleModel::PaddleModel(const PaddleParameters& paddle, double rho,
                          const PaddleModelOptions& options)
     : paddle_(paddle), options_(options) {
   if (!(paddle.length > 0.0) || !(paddle.w1 > 0.0) || !(paddle.w2 > 0.0) || paddle.n_elements < 1 ||
       paddle.n_rigid < 0 || paddle.n_rigid > paddle.n_elements || !(rho > 0.0))
     throw floquet::InputError("", "paddle", "invalid paddle geometry");
-  if (options.flexible_passes < 1) throw floquet::InputError("", "flexible_passes", "must be >= 1");
+  floquet::require_valid(options);
   const double l = paddle.length;
   const double strip = l / paddle.n_elements;
   const auto width = [&](double x) { return paddle.w1 + (paddle.w2 - paddle.w1) * x / l; };
   x_rigid_end_ = strip * paddle.n_rigid;
   if (options.quadrature == PaddleQuadrature::gauss_legendre && paddle.n_rigid > 0) {
-    if (options.gauss_points < 1 || options.gauss_points > 200)
-      throw floquet::InputError("", "gauss_points", "must be between 1 and 200");
     std::vector<double> nodes, weights;
     gauss_legendre(options.gauss_points, 0.0, x_rigid_end_, nodes, weights);
     for (std::size_t j = 0; j < nodes.size(); ++j)
@@ -107,6 +115,61 @@ inline StripForce strip_force(double c, double CL, double CD, double wx, double 
   return s;
 }
 
+// The geometry and flow of one load evaluation: everything a strip's force depends on except the
+// strip itself.
+struct LoadFrame {
+  double CL, CD;
+  double st, ct;  // sin, cos of the paddle angle θ
+  double dx, dz;  // hip → tip
+  double nx, nz;  // ∂d/∂θ: the rigid line's normal, bending positive along it
+  double hx, hz;  // water velocity relative to the hip
+  double omega;   // rotation rate of the paddle in the water (rad/s)
+
+  // Strip at ρ = x d from the hip; rotation at rate Ω moves it by Ω (ρz, −ρx), so the water
+  // passes it at W = h − Ω (ρz, −ρx) and ∂W/∂θ̇ = (−ρz, ρx).
+  StripForce strip(double x, double half_rho_area, double px, double pz) const {
+    const double rx = x * dx, rz = x * dz;
+    const double wx = hx - omega * rz, wz = hz + omega * rx;
+    return strip_force(half_rho_area, CL, CD, wx, wz, px, pz, -rz, rx);
+  }
+
+  // The load normal to the rigid line only (for the bending of an earlier pass; no derivatives).
+  double normal_load(double x, double half_rho_area, double px, double pz) const {
+    const double rx = x * dx, rz = x * dz;
+    const double wx = hx - omega * rz, wz = hz + omega * rx;
+    const double U2 = wx * wx + wz * wz;
+    if (!(U2 > 1e-300)) return 0.0;
+    const double U = std::sqrt(U2);
+    const double a = wx * px + wz * pz;
+    const double lift = 2.0 * CL * U * a, k = (CD - 2.0 * CL) * a * a / U;
+    return half_rho_area * ((lift * px + k * wx) * nx + (lift * pz + k * wz) * nz);
+  }
+
+  // The strip's normal turned by ζ; ζ is tiny (< 1°), where these series are exact to rounding
+  // and much cheaper than sin/cos.
+  void turned_normal(double z, double& px, double& pz) const {
+    double cz, sz;
+    if (std::abs(z) < 1e-2) {
+      const double z2 = z * z;
+      cz = 1.0 - z2 * (0.5 - z2 * (1.0 / 24 - z2 / 720));
+      sz = z * (1.0 - z2 * (1.0 / 6 - z2 * (1.0 / 120 - z2 / 5040)));
+    } else {
+      cz = std::cos(z), sz = std::sin(z);
+    }
+    px = -(ct * cz - st * sz), pz = st * cz + ct * sz;
+  }
+};
+
+// Force, hip moment and their rate derivatives summed over strips.
+struct LoadSum {
+  double fx = 0.0, fz = 0.0, moment = 0.0, dfx = 0.0, dfz = 0.0, dmoment = 0.0;
+  void add(const LoadFrame& frame, double x, const StripForce& f) {
+    const double rx = x * frame.dx, rz = x * frame.dz;
+    fx += f.fx, fz += f.fz, moment += rz * f.fx - rx * f.fz;
+    dfx += f.dfx, dfz += f.dfz, dmoment += rz * f.dfx - rx * f.dfz;
+  }
+};
+
 }  // namespace
 
 PaddleLoad PaddleModel::load(double offset, double angle, double angle_rate,
@@ -115,35 +178,47 @@ PaddleLoad PaddleModel::load(double offset, double angle, double angle_rate,
               angle_rate, flow);
 }
 
+// Slope of the cantilever clamped at x₉₀ under the outboard normal loads H of the previous pass,
+// EI y'' = Σ_{n outboard} H_n (x_n − x) (erratum 1), at every flexible strip.
+void PaddleModel::bending_slopes(const double* H, double* zeta) const {
+  const std::size_t flexible = stations_.size() - first_flexible_;
+  const double x0 = x_rigid_end_;
+  for (std::size_t i = 0; i < flexible; ++i) {
+    const double xi = stations_[first_flexible_ + i].x;
+    double slope = 0.0;
+    for (std::size_t j = 0; j < flexible; ++j) {
+      const double xn = stations_[first_flexible_ + j].x;
+      const double reach = std::min(xi, xn);
+      slope += H[j] * 0.5 * ((xn - x0) * (xn - x0) - (xn - reach) * (xn - reach));
+    }
+    zeta[i] = slope / paddle_.EI;
+  }
+}
+
 PaddleLoad PaddleModel::load(const Angles& angles, double angle_rate,
                              const PaddleFlow& flow) const {
-  const double CL = paddle_.CLmax, CD = paddle_.CDmax;
   const double sl = angles.sin_offset, cl = angles.cos_offset;
   const double st = angles.sin_angle, ct = angles.cos_angle;
-  const double dx = -st, dz = -ct;  // hip → tip
-  const double nx = -ct, nz = st;  // ∂d/∂θ: the rigid line's normal, bending positive along it
   // Water velocity relative to the hip: inflow along −t̂ minus the hip's own velocity.
-  const double hx = -flow.inflow * sl - flow.hip_velocity[0];
-  const double hz = -flow.inflow * cl - flow.hip_velocity[1];
-  const double omega = flow.body_pitch_rate + angle_rate;
-
+  const LoadFrame frame{paddle_.CLmax,
+                        paddle_.CDmax,
+                        st,
+                        ct,
+                        -st,
+                        -ct,
+                        -ct,
+                        st,
+                        -flow.inflow * sl - flow.hip_velocity[0],
+                        -flow.inflow * cl - flow.hip_velocity[1],
+                        flow.body_pitch_rate + angle_rate};
   PaddleLoad out;
-  double fx = 0.0, fz = 0.0, moment = 0.0, dfx = 0.0, dfz = 0.0, dmoment = 0.0;
-  const auto strip = [&](const Station& station, double px, double pz) {
-    // Strip at ρ = x d from the hip; rotation at rate Ω moves it by Ω (ρz, −ρx), so the water
-    // passes it at W = h − Ω (ρz, −ρx) and ∂W/∂θ̇ = (−ρz, ρx).
-    const double rx = station.x * dx, rz = station.x * dz;
-    const double wx = hx - omega * rz, wz = hz + omega * rx;
-    return strip_force(station.half_rho_area, CL, CD, wx, wz, px, pz, -rz, rx);
-  };
-  const auto add = [&](const Station& station, const StripForce& f) {
-    const double rx = station.x * dx, rz = station.x * dz;
-    fx += f.fx, fz += f.fz, moment += rz * f.fx - rx * f.fz;
-    dfx += f.dfx, dfz += f.dfz, dmoment += rz * f.dfx - rx * f.dfz;
-  };
+  LoadSum sum;
   for (std::size_t k = 0; k < first_flexible_; ++k)
-    add(stations_[k], strip(stations_[k], nx, nz));
+    sum.add(frame, stations_[k].x,
+            frame.strip(stations_[k].x, stations_[k].half_rho_area, frame.nx, frame.nz));
 
+  // The flexible tip: each pass bends it by the previous pass's normal loads; only the last pass
+  // adds its forces.
   const std::size_t flexible = stations_.size() - first_flexible_;
   const int passes = flexible > 0 ? options_.flexible_passes : 0;
   double small[2][128];
@@ -156,64 +231,26 @@ PaddleLoad PaddleModel::load(const Angles& angles, double angle_rate,
   }
   for (int pass = 0; pass < passes; ++pass) {
     const bool last = pass + 1 == passes;
-    if (pass > 0) {
-      // Slope of the cantilever clamped at x₉₀ under the outboard normal loads of the previous
-      // pass, EI y'' = Σ_{n outboard} H_n (x_n − x) (erratum 1).
-      const double x0 = x_rigid_end_;
-      for (std::size_t i = 0; i < flexible; ++i) {
-        const double xi = stations_[first_flexible_ + i].x;
-        double slope = 0.0;
-        for (std::size_t j = 0; j < flexible; ++j) {
-          const double xn = stations_[first_flexible_ + j].x;
-          const double reach = std::min(xi, xn);
-          slope += H[j] * 0.5 * ((xn - x0) * (xn - x0) - (xn - reach) * (xn - reach));
-        }
-        zeta[i] = slope / paddle_.EI;
-      }
-    }
+    if (pass > 0) bending_slopes(H, zeta);
     for (std::size_t j = 0; j < flexible; ++j) {
       const Station& station = stations_[first_flexible_ + j];
-      double px = nx, pz = nz;
+      double px = frame.nx, pz = frame.nz;
       if (pass > 0) {
-        // The strip's normal turned by ζ; ζ is tiny (< 1°), where these series are exact to
-        // rounding and much cheaper than sin/cos.
-        const double z = zeta[j];
-        double cz, sz;
-        if (std::abs(z) < 1e-2) {
-          const double z2 = z * z;
-          cz = 1.0 - z2 * (0.5 - z2 * (1.0 / 24 - z2 / 720));
-          sz = z * (1.0 - z2 * (1.0 / 6 - z2 * (1.0 / 120 - z2 / 5040)));
-        } else {
-          cz = std::cos(z), sz = std::sin(z);
-        }
-        px = -(ct * cz - st * sz), pz = st * cz + ct * sz;
-        if (last) out.tip_deflection = std::max(out.tip_deflection, std::abs(z));
+        frame.turned_normal(zeta[j], px, pz);
+        if (last) out.tip_deflection = std::max(out.tip_deflection, std::abs(zeta[j]));
       }
-      if (last) {
-        const StripForce f = strip(station, px, pz);
-        add(station, f);
-      } else {
-        // An earlier pass only needs the normal load (for the bending), not the derivatives.
-        const double rx = station.x * dx, rz = station.x * dz;
-        const double wx = hx - omega * rz, wz = hz + omega * rx;
-        const double U2 = wx * wx + wz * wz;
-        if (U2 > 1e-300) {
-          const double U = std::sqrt(U2);
-          const double a = wx * px + wz * pz;
-          const double lift = 2.0 * CL * U * a, k = (CD - 2.0 * CL) * a * a / U;
-          H[j] = station.half_rho_area * ((lift * px + k * wx) * nx + (lift * pz + k * wz) * nz);
-        } else {
-          H[j] = 0.0;
-        }
-      }
+      if (last)
+        sum.add(frame, station.x, frame.strip(station.x, station.half_rho_area, px, pz));
+      else
+        H[j] = frame.normal_load(station.x, station.half_rho_area, px, pz);
     }
   }
-  out.force = {fx, fz};
-  out.hip_moment = moment;
-  out.force_rate_derivative = {dfx, dfz};
-  out.hip_moment_rate_derivative = dmoment;
-  out.thrust = fx * sl + fz * cl;
-  out.side_force = fx * cl - fz * sl;
+  out.force = {sum.fx, sum.fz};
+  out.hip_moment = sum.moment;
+  out.force_rate_derivative = {sum.dfx, sum.dfz};
+  out.hip_moment_rate_derivative = sum.dmoment;
+  out.thrust = sum.fx * sl + sum.fz * cl;
+  out.side_force = sum.fx * cl - sum.fz * sl;
   return out;
 }
 

@@ -1,4 +1,5 @@
 #include "aqua/params.hpp"
+#include "floquet/constants.hpp"
 
 #include <cmath>
 #include <string>
@@ -217,7 +218,7 @@ void check(const VehicleParameters& p, const Validator& v) {
 
   const PaddleLimits& l = p.limits;
   positive(l.amplitude_max, "limits.amplitude_max", "rad");
-  v.require(l.amplitude_max <= 3.1415926535897932, "limits.amplitude_max",
+  v.require(l.amplitude_max <= floquet::pi, "limits.amplitude_max",
             "must be at most pi rad (180 degrees), got " + show(l.amplitude_max));
   positive(l.period_min, "limits.period_min", "s");
   v.require(

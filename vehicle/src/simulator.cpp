@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 
 #include <boost/numeric/odeint.hpp>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+#include "floquet/status.hpp"
 
 namespace aqua {
 
@@ -16,23 +18,13 @@ namespace odeint = boost::numeric::odeint;
 
 namespace {
 
-void check_options(const SimulationOptions& o, const InitialConditions& initial) {
+using floquet::pi;
+
+void check_initial(const InitialConditions& initial) {
   using floquet::InputError;
-  if (!(std::isfinite(o.duration) && o.duration > 0.0))
-    throw InputError("", "duration", "must be > 0 (s), got " + std::to_string(o.duration));
-  if (o.duration > 1e6) throw InputError("", "duration", "must be at most 1e6 s");
-  if (!(std::isfinite(o.output_interval) && o.output_interval > 0.0))
-    throw InputError("", "output interval", "must be > 0 (s)");
-  if (o.duration / o.output_interval > 5e7)
-    throw InputError("", "output interval", "too small for the duration (over 5e7 samples)");
-  if (!(o.relative_tolerance > 0.0 && o.relative_tolerance < 1.0) ||
-      !(o.absolute_tolerance > 0.0 && o.absolute_tolerance < 1.0))
-    throw InputError("", "tolerance", "must be in (0, 1)");
-  if (o.summary_samples_per_period < 8 || o.summary_samples_per_period > 100000)
-    throw InputError("", "summary samples per period", "must be between 8 and 100000");
   if (!initial.eta.allFinite() || !initial.nu.allFinite())
     throw InputError("", "initial state", "must be finite");
-  if (std::abs(initial.eta[4]) >= std::numbers::pi / 2)
+  if (std::abs(initial.eta[4]) >= pi / 2)
     throw InputError("", "initial pitch", "must be within (-90, 90) degrees (Euler kinematics)");
 }
 
@@ -50,48 +42,31 @@ double base_period(const VehicleParameters& parameters, const Gait& gait) {
   return period > 0.0 ? period : parameters.gait.P0;
 }
 
-SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
-                     const CommandSchedule* schedule, const InitialConditions& initial,
-                     const SimulationOptions& options) {
-  check_options(options, initial);
-  if (schedule != nullptr &&
-      (!(std::isfinite(schedule->interval) && schedule->interval > 0.0) || !schedule->update))
-    throw floquet::InputError("", "command schedule", "needs an interval > 0 and an update");
-  VehicleDynamics dynamics(parameters, options.paddle, options.motor,
-                           options.current);  // validates
-
-  VehicleState x{};
-  for (int k = 0; k < 6; ++k)
-    x[k] = initial.eta[k], x[6 + k] = initial.nu[k];
-  Gait gait = fixed != nullptr ? *fixed : Gait{};
-  if (schedule != nullptr) gait = schedule->update(0.0, x);
-  dynamics.set_gait(gait, 0.0);
-  for (int i = 0; i < paddle_count; ++i)
-    x[12 + i] = dynamics.commanded_angle(i, 0.0);
-
-  SimulationResult result;
-  result.commands.emplace_back(0.0, gait);
-  const double T = options.duration;
-  const double P = base_period(parameters, gait);
+// The averaging window: the whole periods of the second half (or of the whole run when the half
+// holds none). Returns the number of summary samples.
+int set_summary_window(MotionSummary& summary, double T, double P, int per_period) {
   int periods = static_cast<int>(std::floor(0.5 * T / P + 1e-9));
   if (periods == 0) periods = static_cast<int>(std::floor(T / P + 1e-9));
-  const int per_period = options.summary_samples_per_period;
-  MotionSummary& summary = result.summary;
   summary.period = P;
   summary.periods = periods;
   summary.window_end = T;
   summary.window_start = periods > 0 ? T - periods * P : 0.0;
+  return periods > 0 ? periods * per_period : 0;
+}
 
-  // Observation times: the output grid and the summary grid, merged.
+// Observation times: the output grid and the summary grid, merged (sorted, coincident times
+// joined).
+std::vector<Event> observation_events(double T, double output_interval,
+                                      const MotionSummary& summary, int summary_count,
+                                      int per_period) {
   std::vector<Event> events;
-  const long long outputs = static_cast<long long>(std::floor(T / options.output_interval + 1e-9));
+  const long long outputs = static_cast<long long>(std::floor(T / output_interval + 1e-9));
   for (long long k = 0; k <= outputs; ++k)
-    events.push_back({k * options.output_interval, static_cast<int>(k), -1});
-  if (std::abs(outputs * options.output_interval - T) > 1e-9 * T)
+    events.push_back({k * output_interval, static_cast<int>(k), -1});
+  if (std::abs(outputs * output_interval - T) > 1e-9 * T)
     events.push_back({T, static_cast<int>(outputs + 1), -1});
-  const int summary_count = periods > 0 ? periods * per_period : 0;
   for (int j = 0; j < summary_count; ++j)
-    events.push_back({summary.window_start + j * (P / per_period), -1, j});
+    events.push_back({summary.window_start + j * (summary.period / per_period), -1, j});
   std::stable_sort(events.begin(), events.end(),
                    [](const Event& a, const Event& b) { return a.t < b.t; });
   std::vector<Event> merged;
@@ -103,15 +78,13 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
       merged.push_back(e);
     }
   }
-  int output_rows = 0;
-  for (const Event& e : merged)
-    output_rows = std::max(output_rows, e.output + 1);
-  result.samples.resize(output_rows);
-  std::vector<VehicleState> summary_states(summary_count);
+  return merged;
+}
 
-  // Breakpoints: current window edges and command updates.
+// Breakpoints of the integration: current window edges and command updates.
+std::vector<double> integration_breaks(double T, const Current& current,
+                                       const CommandSchedule* schedule) {
   std::vector<double> breaks{0.0, T};
-  const Current& current = options.current;
   if (current.speed != 0.0) {
     if (current.start > 0.0 && current.start < T) breaks.push_back(current.start);
     if (current.end > 0.0 && current.end < T) breaks.push_back(current.end);
@@ -121,71 +94,20 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
       breaks.push_back(t);
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  return breaks;
+}
 
-  const auto observe = [&](const Event& e, const VehicleState& state) {
-    if (e.output >= 0) {
-      TrajectorySample& s = result.samples[e.output];
-      s.t = e.t;
-      s.x = state;
-      const VehicleEvaluation ev = dynamics.evaluate(state, e.t);
-      s.force = ev.force;
-      for (const PaddleLoad& load : ev.loads)
-        summary.max_tip_deflection = std::max(summary.max_tip_deflection, load.tip_deflection);
-    }
-    if (e.summary >= 0) summary_states[e.summary] = state;
-  };
-
-  std::size_t next_event = 0;
-  if (!merged.empty() && merged[0].t <= 0.0) observe(merged[next_event++], x);
-  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-    const double t0 = breaks[b], t1 = breaks[b + 1];
-    if (b > 0 && schedule != nullptr) {
-      const double k = std::round(t0 / schedule->interval);
-      if (std::abs(k * schedule->interval - t0) < 1e-9) {
-        Gait next = schedule->update(t0, x);
-        for (int i = 0; i < paddle_count; ++i) {
-          const PaddleCommand& old = dynamics.gait()[i];
-          const double phase =
-              2.0 * std::numbers::pi * (t0 - dynamics.gait_start()) / old.period + old.phase;
-          next[i].phase = std::fmod(phase, 2.0 * std::numbers::pi);
-        }
-        dynamics.set_gait(next, t0);
-        result.commands.emplace_back(t0, next);
-      }
-    }
-    dynamics.override_current(current.active(0.5 * (t0 + t1)));
-    std::vector<double> times{t0};
-    std::vector<const Event*> at{nullptr};
-    while (next_event < merged.size() && merged[next_event].t <= t1 + 1e-12 * std::max(1.0, T)) {
-      if (merged[next_event].t > t0) {
-        times.push_back(merged[next_event].t);
-        at.push_back(&merged[next_event]);
-      }
-      ++next_event;
-    }
-    if (times.back() < t1) {
-      times.push_back(t1);
-      at.push_back(nullptr);
-    }
-    auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
-                                             odeint::runge_kutta_dopri5<VehicleState>());
-    std::size_t index = 0;
-    const double first_step = std::min(t1 - t0, P / 50.0);
-    result.steps += static_cast<long long>(
-        odeint::integrate_times(stepper, std::ref(dynamics), x, times.begin(), times.end(),
-                                first_step, [&](const VehicleState& state, double) {
-                                  if (at[index] != nullptr) observe(*at[index], state);
-                                  ++index;
-                                }));
-  }
-  result.evaluations = dynamics.evaluations();
-
-  if (summary_count > 0) {
+// Means, amplitudes and drift over the window from the summary samples (or, for a run shorter
+// than one period, plain averages of the output samples), and the window's mean force.
+void summarize(const std::vector<VehicleState>& states, int per_period, SimulationResult& result) {
+  MotionSummary& summary = result.summary;
+  const int count = static_cast<int>(states.size());
+  if (count > 0) {
     Vector6 lo = Vector6::Constant(1e300), hi = Vector6::Constant(-1e300);
     Eigen::Vector3d alo = Eigen::Vector3d::Constant(1e300), ahi = -alo;
     double first = 0.0, last = 0.0;
-    for (int j = 0; j < summary_count; ++j) {
-      const VehicleState& s = summary_states[j];
+    for (int j = 0; j < count; ++j) {
+      const VehicleState& s = states[j];
       for (int k = 0; k < 6; ++k) {
         summary.mean_velocity[k] += s[6 + k];
         lo[k] = std::min(lo[k], s[6 + k]);
@@ -196,15 +118,14 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
         ahi[k] = std::max(ahi[k], s[3 + k]);
       }
       if (j < per_period) first += s[6];
-      if (j >= summary_count - per_period) last += s[6];
+      if (j >= count - per_period) last += s[6];
     }
-    summary.mean_velocity /= summary_count;
+    summary.mean_velocity /= count;
     summary.velocity_amplitude = 0.5 * (hi - lo);
     summary.angle_amplitude = 0.5 * (ahi - alo);
     summary.mean_speed = summary.mean_velocity[0];
     summary.speed_drift = std::abs(last - first) / per_period;
   } else {
-    // Shorter than one period: plain averages of the output samples.
     for (const TrajectorySample& s : result.samples)
       summary.mean_speed += s.x[6];
     summary.mean_speed /= static_cast<double>(result.samples.size());
@@ -213,10 +134,158 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
   for (const TrajectorySample& s : result.samples)
     if (s.t >= summary.window_start - 1e-12) summary.mean_force += s.force, ++in_window;
   if (in_window > 0) summary.mean_force /= in_window;
-  return result;
+}
+
+// One simulation: the dynamics (with its gait and counters), the observation plan and the
+// result being filled, advanced segment by segment between breakpoints.
+class SimulationRun {
+ public:
+  SimulationRun(const VehicleParameters& parameters, const Gait* fixed,
+                const CommandSchedule* schedule, const InitialConditions& initial,
+                const SimulationOptions& options)
+      : options_(options),
+        schedule_(schedule),
+        dynamics_(parameters, options.paddle, options.motor, options.current) {
+    for (int k = 0; k < 6; ++k)
+      x_[k] = initial.eta[k], x_[6 + k] = initial.nu[k];
+    Gait gait = fixed != nullptr ? *fixed : Gait{};
+    if (schedule_ != nullptr) gait = schedule_->update(0.0, x_);
+    dynamics_.set_gait(gait, 0.0);
+    for (int i = 0; i < paddle_count; ++i)
+      x_[12 + i] = dynamics_.commanded_angle(i, 0.0);
+    result_.commands.emplace_back(0.0, gait);
+    period_ = base_period(parameters, gait);
+    plan_observations();
+  }
+
+  SimulationResult run() {
+    const std::vector<double> breaks =
+        integration_breaks(options_.duration, options_.current, schedule_);
+    if (!events_.empty() && events_[0].t <= 0.0) observe(events_[next_event_++], x_);
+    for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
+      if (b > 0) update_commands(breaks[b]);
+      integrate_segment(breaks[b], breaks[b + 1]);
+    }
+    result_.evaluations = dynamics_.evaluations();
+    summarize(summary_states_, options_.summary_samples_per_period, result_);
+    return std::move(result_);
+  }
+
+ private:
+  void plan_observations() {
+    const double T = options_.duration;
+    const int per_period = options_.summary_samples_per_period;
+    const int summary_count = set_summary_window(result_.summary, T, period_, per_period);
+    events_ =
+        observation_events(T, options_.output_interval, result_.summary, summary_count, per_period);
+    int output_rows = 0;
+    for (const Event& e : events_)
+      output_rows = std::max(output_rows, e.output + 1);
+    result_.samples.resize(output_rows);
+    summary_states_.resize(summary_count);
+  }
+
+  void observe(const Event& e, const VehicleState& state) {
+    if (e.output >= 0) {
+      TrajectorySample& s = result_.samples[e.output];
+      s.t = e.t;
+      s.x = state;
+      const VehicleEvaluation ev = dynamics_.evaluate(state, e.t);
+      s.force = ev.force;
+      for (const PaddleLoad& load : ev.loads)
+        result_.summary.max_tip_deflection =
+            std::max(result_.summary.max_tip_deflection, load.tip_deflection);
+    }
+    if (e.summary >= 0) summary_states_[e.summary] = state;
+  }
+
+  // At a command update: the schedule's new gait, its phases continued from the old gait.
+  void update_commands(double t0) {
+    if (schedule_ == nullptr) return;
+    const double k = std::round(t0 / schedule_->interval);
+    if (std::abs(k * schedule_->interval - t0) >= 1e-9) return;
+    Gait next = schedule_->update(t0, x_);
+    for (int i = 0; i < paddle_count; ++i) {
+      const PaddleCommand& old = dynamics_.gait()[i];
+      const double phase = 2.0 * pi * (t0 - dynamics_.gait_start()) / old.period + old.phase;
+      next[i].phase = std::fmod(phase, 2.0 * pi);
+    }
+    dynamics_.set_gait(next, t0);
+    result_.commands.emplace_back(t0, next);
+  }
+
+  // Dense-output Dormand–Prince over [t0, t1], observing the events inside it.
+  void integrate_segment(double t0, double t1) {
+    const double T = options_.duration;
+    dynamics_.override_current(options_.current.active(0.5 * (t0 + t1)));
+    std::vector<double> times{t0};
+    std::vector<const Event*> at{nullptr};
+    while (next_event_ < events_.size() &&
+           events_[next_event_].t <= t1 + 1e-12 * std::max(1.0, T)) {
+      if (events_[next_event_].t > t0) {
+        times.push_back(events_[next_event_].t);
+        at.push_back(&events_[next_event_]);
+      }
+      ++next_event_;
+    }
+    if (times.back() < t1) {
+      times.push_back(t1);
+      at.push_back(nullptr);
+    }
+    auto stepper =
+        odeint::make_dense_output(options_.absolute_tolerance, options_.relative_tolerance,
+                                  odeint::runge_kutta_dopri5<VehicleState>());
+    std::size_t index = 0;
+    const double first_step = std::min(t1 - t0, period_ / 50.0);
+    result_.steps += static_cast<long long>(
+        odeint::integrate_times(stepper, std::ref(dynamics_), x_, times.begin(), times.end(),
+                                first_step, [&](const VehicleState& state, double) {
+                                  if (at[index] != nullptr) observe(*at[index], state);
+                                  ++index;
+                                }));
+  }
+
+  const SimulationOptions& options_;
+  const CommandSchedule* schedule_;
+  VehicleDynamics dynamics_;  // validates the parameters and options
+  VehicleState x_{};
+  double period_ = 0.0;
+  std::vector<Event> events_;
+  std::size_t next_event_ = 0;
+  std::vector<VehicleState> summary_states_;
+  SimulationResult result_;
+};
+
+SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
+                     const CommandSchedule* schedule, const InitialConditions& initial,
+                     const SimulationOptions& options) {
+  floquet::require_valid(options);
+  check_initial(initial);
+  if (schedule != nullptr &&
+      (!(std::isfinite(schedule->interval) && schedule->interval > 0.0) || !schedule->update))
+    throw floquet::InputError("", "command schedule", "needs an interval > 0 and an update");
+  return SimulationRun(parameters, fixed, schedule, initial, options).run();
 }
 
 }  // namespace
+
+bool SimulationOptions::is_valid(std::string* why) const {
+  return floquet::OptionsCheck(why)
+      .require(std::isfinite(duration) && duration > 0.0, "duration",
+               "must be > 0 (s), got " + std::to_string(duration))
+      .require(!(duration > 1e6), "duration", "must be at most 1e6 s")
+      .require(std::isfinite(output_interval) && output_interval > 0.0, "output interval",
+               "must be > 0 (s)")
+      .require(!(duration / output_interval > 5e7), "output interval",
+               "too small for the duration (over 5e7 samples)")
+      .require(relative_tolerance > 0.0 && relative_tolerance < 1.0 && absolute_tolerance > 0.0 &&
+                   absolute_tolerance < 1.0,
+               "tolerance", "must be in (0, 1)")
+      .require(summary_samples_per_period >= 8 && summary_samples_per_period <= 100000,
+               "summary samples per period", "must be between 8 and 100000")
+      .nested(paddle)
+      .ok();
+}
 
 SimulationResult simulate(const VehicleParameters& parameters, const Gait& gait,
                           const InitialConditions& initial, const SimulationOptions& options) {
@@ -226,6 +295,12 @@ SimulationResult simulate(const VehicleParameters& parameters, const Gait& gait,
 SimulationResult simulate(const VehicleParameters& parameters, const CommandSchedule& schedule,
                           const InitialConditions& initial, const SimulationOptions& options) {
   return run(parameters, nullptr, &schedule, initial, options);
+}
+
+std::string SimulationResult::brief_report() const {
+  return status_report() + ": " + std::to_string(samples.size()) + " samples, mean speed " +
+         floquet::format_number(summary.mean_speed) + " m/s over " +
+         std::to_string(summary.periods) + " periods, " + std::to_string(steps) + " steps";
 }
 
 std::string trajectory_csv(const SimulationResult& result) {

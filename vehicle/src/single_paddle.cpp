@@ -1,9 +1,9 @@
 #include "aqua/single_paddle.hpp"
+#include "floquet/constants.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include <boost/numeric/odeint.hpp>
@@ -44,8 +44,8 @@ SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, dou
     throw floquet::InputError("", "samples_per_period", "must be at least 8");
 
   const PaddleModel model(parameters.paddle, parameters.rho, options.model);
-  const double offset = std::numbers::pi / 2;  // any offset: the rig is symmetric about it
-  Rig rig{model, offset, amplitude, 2.0 * std::numbers::pi / period, {}};
+  const double offset = floquet::pi / 2;  // any offset: the rig is symmetric about it
+  Rig rig{model, offset, amplitude, 2.0 * floquet::pi / period, {}};
   rig.flow.inflow = model.inflow_velocity(period);
   rig.flow.hip_velocity = {speed * std::sin(offset), speed * std::cos(offset)};
 

@@ -1,8 +1,8 @@
 #include "aqua/validation.hpp"
+#include "floquet/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "aqua/thrust_law.hpp"
 
@@ -17,7 +17,7 @@ std::vector<std::pair<double, double>> table_2_1_grid() {
   std::vector<std::pair<double, double>> grid;
   for (const auto& [period, degrees] : table)
     for (double a : degrees)
-      grid.emplace_back(period, a * std::numbers::pi / 180.0);
+      grid.emplace_back(period, a * floquet::pi / 180.0);
   return grid;
 }
 
@@ -46,14 +46,14 @@ SpeedValidation speed_validation(const VehicleParameters& parameters, double dur
                               {18, 0.3, 0.62, 0.61}, {22, 0.3, 0.67, 0.67}, {20, 0.2, 0.82, 0.80}};
   SpeedValidation out;
   std::array<double, paddle_count> offsets;
-  offsets.fill(std::numbers::pi / 2);
+  offsets.fill(floquet::pi / 2);
   SimulationOptions o = options;
   o.duration = duration;
   o.output_interval = std::max(o.output_interval, 0.1);
   double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
   for (const auto& row : table) {
     SpeedCase c;
-    c.amplitude = row[0] * std::numbers::pi / 180.0;
+    c.amplitude = row[0] * floquet::pi / 180.0;
     c.period = row[1];
     c.thesis = row[2];
     c.experiment = row[3];

@@ -1,7 +1,7 @@
 #include "aqua/vehicle_dynamics.hpp"
+#include "floquet/constants.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "floquet/errors.hpp"
 
@@ -31,13 +31,13 @@ void VehicleDynamics::set_gait(const Gait& gait, double t0) {
 
 double VehicleDynamics::commanded_angle(int i, double t) const {
   const PaddleCommand& c = gait_[i];
-  const double phase = 2.0 * std::numbers::pi * (t - gait_start_) / c.period + c.phase;
+  const double phase = 2.0 * floquet::pi * (t - gait_start_) / c.period + c.phase;
   return c.offset + 0.5 * c.amplitude * std::sin(phase);
 }
 
 double VehicleDynamics::commanded_rate(int i, double t) const {
   const PaddleCommand& c = gait_[i];
-  const double omega = 2.0 * std::numbers::pi / c.period;
+  const double omega = 2.0 * floquet::pi / c.period;
   return 0.5 * c.amplitude * omega * std::cos(omega * (t - gait_start_) + c.phase);
 }
 

@@ -11,6 +11,7 @@
 #include "aqua/body.hpp"
 #include "aqua/gait.hpp"
 #include "aqua/params.hpp"
+#include "floquet/status.hpp"
 
 namespace aqua {
 
@@ -56,10 +57,13 @@ struct PaddleMotion {
 PaddleMotion solve_paddle_motion(const VehicleParameters& parameters, double thrust,
                                  double axial_speed);
 
-struct ReverseSolution {
+// status: converged when every paddle realises its thrust; not_converged when some paddle fell
+// back to (A₀, P₀), with one warning per such paddle ("paddle FL: <reason>").
+struct ReverseSolution : floquet::Outcome {
   ForceAllocation allocation;
   std::array<PaddleMotion, paddle_count> paddles{};
-  bool any_fallback = false;
+  // "converged: allocation residual 1e-16, 6 paddles optimal"
+  std::string brief_report() const;
   // The commands (phases from the parameters' gait).
   Gait gait(const VehicleParameters& parameters) const;
 };

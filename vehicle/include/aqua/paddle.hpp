@@ -8,6 +8,7 @@
 // points from hip to tip along −t̂(θ), like a fish tail. θ increases with a rotation about +y.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -28,6 +29,8 @@ struct PaddleModelOptions {
   // the first pass's loads (the default; the bending is < 0.5°, a third pass changes the thrust
   // by < 1e-6 relative); …
   int flexible_passes = 2;
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 // The flow a paddle sees (body frame, x–z components).
@@ -85,6 +88,7 @@ class PaddleModel {
     double sin_offset, cos_offset, sin_angle, cos_angle;
   };
   PaddleLoad load(const Angles& angles, double angle_rate, const PaddleFlow& flow) const;
+  void bending_slopes(const double* H, double* zeta) const;
 
   PaddleParameters paddle_;
   PaddleModelOptions options_;

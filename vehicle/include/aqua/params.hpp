@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 
+#include "floquet/constants.hpp"
+
 namespace aqua {
 
 // Paddle order used everywhere (arrays of six, CSV columns, allocation matrix columns).
@@ -60,13 +62,13 @@ struct PaddleParameters {
 };
 
 struct GaitParameters {
-  double delta_corners = 0.0;  // phase of the four corner paddles (rad), middle-off gait
-  double delta_middle = 3.141592653589793;  // phase of the two middle paddles (rad)
-  double A0 = 0.4;                // preferred amplitude of the reverse model (rad, full sweep)
-  double P0 = 0.5;                // preferred period of the reverse model (s)
-  double weight_amplitude = 1.0;  // W_A of (2.30) (1/rad²)
-  double weight_period = 1.0;     // W_P of (2.30) (1/s²)
-  double k_yaw_from_Fy = 1.0;     // k of (2.26) (m)
+  double delta_corners = 0.0;         // phase of the four corner paddles (rad), middle-off gait
+  double delta_middle = floquet::pi;  // phase of the two middle paddles (rad)
+  double A0 = 0.4;                    // preferred amplitude of the reverse model (rad, full sweep)
+  double P0 = 0.5;                    // preferred period of the reverse model (s)
+  double weight_amplitude = 1.0;      // W_A of (2.30) (1/rad²)
+  double weight_period = 1.0;         // W_P of (2.30) (1/s²)
+  double k_yaw_from_Fy = 1.0;         // k of (2.26) (m)
 };
 
 // What the motors can do; commands and reverse-model solutions outside are rejected.

@@ -13,6 +13,7 @@
 #include "aqua/params.hpp"
 #include "aqua/single_paddle.hpp"
 #include "aqua/vehicle_dynamics.hpp"
+#include "floquet/status.hpp"
 
 namespace aqua {
 
@@ -27,6 +28,8 @@ struct SimulationOptions {
   double relative_tolerance = 1e-7;  // of the integrator (mean speed error ~3e-8 relative)
   double absolute_tolerance = 1e-9;
   int summary_samples_per_period = 64;  // for the steady-state means
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 struct InitialConditions {
@@ -61,12 +64,16 @@ struct MotionSummary {
   double max_tip_deflection = 0.0;                            // over all samples (rad)
 };
 
-struct SimulationResult {
+struct SimulationResult : floquet::Outcome {
   std::vector<TrajectorySample> samples;  // every output_interval from 0 to duration
   MotionSummary summary;
   long long steps = 0;                            // accepted integrator steps
   long long evaluations = 0;                      // model evaluations
   std::vector<std::pair<double, Gait>> commands;  // the commands in force and when they began
+  // status: converged (a failing integration throws); warnings: none yet.
+
+  // "converged: 3001 samples, mean speed 0.452 m/s over 30 periods, 5210 steps"
+  std::string brief_report() const;
 };
 
 // Throws floquet::InputError for bad options, commands or initial state; NumericalError if the

@@ -42,36 +42,42 @@ class ModelReader : public detail::YamlReader {
     const bool sampled_form = node["samples"] || node["interpolation"];
     if (harmonic_form && sampled_form)
       fail(node, field, "give either constant/harmonics or samples/interpolation, not both");
-    if (sampled_form) {
-      if (!node["samples"]) fail(node, field + ".samples", "missing (required with interpolation)");
-      const YAML::Node list = node["samples"];
-      if (!list.IsSequence())
-        fail(list, field + ".samples", "expected a list of matrices, got " + kind(list));
-      if (list.size() == 0) fail(list, field + ".samples", "needs at least one sample");
-      std::vector<Eigen::MatrixXd> samples;
-      for (std::size_t j = 0; j < list.size(); ++j) {
-        const std::string where = field + ".samples[" + std::to_string(j) + "]";
-        Eigen::MatrixXd M = matrix(list[j], where);
-        if (j == 0) {
-          require_shape(list[j], where, M, rows, cols);
-          rows = M.rows(), cols = M.cols();
-        } else {
-          require_shape(list[j], where, M, rows, cols);
-        }
-        samples.push_back(std::move(M));
-      }
-      Interpolation interpolation = Interpolation::trigonometric;
-      if (node["interpolation"]) {
-        const std::string how = text(node["interpolation"], field + ".interpolation");
-        if (how == "piecewise-constant") {
-          interpolation = Interpolation::piecewise_constant;
-        } else if (how != "trigonometric") {
-          fail(node["interpolation"], field + ".interpolation",
-               "must be 'trigonometric' or 'piecewise-constant', got '" + how + "'");
-        }
-      }
-      return PeriodicMatrix::sampled(period, std::move(samples), interpolation);
+    if (sampled_form) return sampled(node, field, period, rows, cols);
+    return harmonic(node, field, period, rows, cols);
+  }
+
+  // samples: [...] with an optional interpolation.
+  PeriodicMatrix sampled(const YAML::Node& node, const std::string& field, double period,
+                         Eigen::Index rows, Eigen::Index cols) const {
+    if (!node["samples"]) fail(node, field + ".samples", "missing (required with interpolation)");
+    const YAML::Node list = node["samples"];
+    if (!list.IsSequence())
+      fail(list, field + ".samples", "expected a list of matrices, got " + kind(list));
+    if (list.size() == 0) fail(list, field + ".samples", "needs at least one sample");
+    std::vector<Eigen::MatrixXd> samples;
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const std::string where = field + ".samples[" + std::to_string(j) + "]";
+      Eigen::MatrixXd M = matrix(list[j], where);
+      require_shape(list[j], where, M, rows, cols);
+      if (j == 0) rows = M.rows(), cols = M.cols();
+      samples.push_back(std::move(M));
     }
+    Interpolation interpolation = Interpolation::trigonometric;
+    if (node["interpolation"]) {
+      const std::string how = text(node["interpolation"], field + ".interpolation");
+      if (how == "piecewise-constant") {
+        interpolation = Interpolation::piecewise_constant;
+      } else if (how != "trigonometric") {
+        fail(node["interpolation"], field + ".interpolation",
+             "must be 'trigonometric' or 'piecewise-constant', got '" + how + "'");
+      }
+    }
+    return PeriodicMatrix::sampled(period, std::move(samples), interpolation);
+  }
+
+  // constant: ... with optional harmonics: [{order, cos, sin}, ...].
+  PeriodicMatrix harmonic(const YAML::Node& node, const std::string& field, double period,
+                          Eigen::Index rows, Eigen::Index cols) const {
     if (!node["constant"])
       fail(node, field + ".constant", "missing (the period average is required)");
     Eigen::MatrixXd mean = matrix(node["constant"], field + ".constant");
@@ -82,33 +88,38 @@ class ModelReader : public detail::YamlReader {
       if (!list.IsSequence())
         fail(list, field + ".harmonics", "expected a list, got " + kind(list));
       std::map<int, std::size_t> orders;
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string where = field + ".harmonics[" + std::to_string(k) + "]";
-        const YAML::Node term = list[k];
-        require_keys(term, where, {"order", "cos", "sin"});
-        if (!term["order"]) fail(term, where + ".order", "missing");
-        Harmonic h;
-        h.order = integer(term["order"], where + ".order");
-        if (h.order <= 0)
-          fail(term["order"], where + ".order",
-               "must be a positive integer, got " + std::to_string(h.order));
-        if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
-          fail(term["order"], where + ".order",
-               "order " + std::to_string(h.order) + " already given in harmonics[" +
-                   std::to_string(it->second) + "]");
-        for (const char* part : {"cos", "sin"}) {
-          Eigen::MatrixXd& target = std::string(part) == "cos" ? h.cos : h.sin;
-          if (term[part]) {
-            target = matrix(term[part], where + "." + part);
-            require_shape(term[part], where + "." + part, target, mean.rows(), mean.cols());
-          } else {
-            target = Eigen::MatrixXd::Zero(mean.rows(), mean.cols());
-          }
-        }
-        terms.push_back(std::move(h));
-      }
+      for (std::size_t k = 0; k < list.size(); ++k)
+        terms.push_back(harmonic_term(list[k], field + ".harmonics[" + std::to_string(k) + "]",
+                                      mean, k, orders));
     }
     return PeriodicMatrix::harmonic(period, std::move(mean), std::move(terms));
+  }
+
+  // One harmonic term; `orders` maps the orders seen so far to their list index.
+  Harmonic harmonic_term(const YAML::Node& term, const std::string& where,
+                         const Eigen::MatrixXd& mean, std::size_t k,
+                         std::map<int, std::size_t>& orders) const {
+    require_keys(term, where, {"order", "cos", "sin"});
+    if (!term["order"]) fail(term, where + ".order", "missing");
+    Harmonic h;
+    h.order = integer(term["order"], where + ".order");
+    if (h.order <= 0)
+      fail(term["order"], where + ".order",
+           "must be a positive integer, got " + std::to_string(h.order));
+    if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
+      fail(term["order"], where + ".order",
+           "order " + std::to_string(h.order) + " already given in harmonics[" +
+               std::to_string(it->second) + "]");
+    for (const char* part : {"cos", "sin"}) {
+      Eigen::MatrixXd& target = std::string(part) == "cos" ? h.cos : h.sin;
+      if (term[part]) {
+        target = matrix(term[part], where + "." + part);
+        require_shape(term[part], where + "." + part, target, mean.rows(), mean.cols());
+      } else {
+        target = Eigen::MatrixXd::Zero(mean.rows(), mean.cols());
+      }
+    }
+    return h;
   }
 
   Model model(const YAML::Node& root) const {

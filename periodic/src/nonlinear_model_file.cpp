@@ -34,6 +34,22 @@ class NonlinearReader : public detail::YamlReader {
   using YamlReader::YamlReader;
 
   NonlinearModel model(const YAML::Node& root) const {
+    check_format(root);
+    NonlinearModel m;
+    if (root["name"]) m.name = text(root["name"], "name");
+    m.period = period(root, m.omega);
+    std::set<std::string> used{"t"};
+    read_parameters(root, m, used);
+    read_states(root, m, used);
+    read_inputs(root, m, used);
+    const std::vector<YAML::Node> equation_nodes = read_equations(root, m);
+    const std::shared_ptr<Evaluator> e = compile(m, equation_nodes, inputs_nodes(root));
+    bind_system(m, e);
+    return m;
+  }
+
+ private:
+  void check_format(const YAML::Node& root) const {
     if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
     if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
     if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
@@ -43,27 +59,30 @@ class NonlinearReader : public detail::YamlReader {
     require_keys(
         root, "",
         {"format", "name", "period", "omega", "parameters", "states", "inputs", "equations"});
-    NonlinearModel m;
-    if (root["name"]) m.name = text(root["name"], "name");
-    m.period = period(root, m.omega);
+  }
 
-    std::set<std::string> used{"t"};
-    auto claim = [&](const YAML::Node& at, const std::string& field, const std::string& name) {
-      if (!valid_identifier(name))
-        fail(at, field, "'" + name + "' is not a valid name (letters, digits, _)");
-      if (!used.insert(name).second)
-        fail(at, field, "the name '" + name + "' is already used (or is t)");
-    };
-    if (root["parameters"]) {
-      const YAML::Node p = root["parameters"];
-      if (!p.IsMap())
-        fail(p, "parameters", "expected a mapping of names to numbers, got " + kind(p));
-      for (const auto& entry : p) {
-        const std::string name = entry.first.Scalar();
-        claim(entry.first, "parameters." + name, name);
-        m.parameters[name] = number(entry.second, "parameters." + name);
-      }
+  // A new name for a parameter, state or input: valid and not used before (t is taken).
+  void claim(std::set<std::string>& used, const YAML::Node& at, const std::string& field,
+             const std::string& name) const {
+    if (!valid_identifier(name))
+      fail(at, field, "'" + name + "' is not a valid name (letters, digits, _)");
+    if (!used.insert(name).second)
+      fail(at, field, "the name '" + name + "' is already used (or is t)");
+  }
+
+  void read_parameters(const YAML::Node& root, NonlinearModel& m,
+                       std::set<std::string>& used) const {
+    if (!root["parameters"]) return;
+    const YAML::Node p = root["parameters"];
+    if (!p.IsMap()) fail(p, "parameters", "expected a mapping of names to numbers, got " + kind(p));
+    for (const auto& entry : p) {
+      const std::string name = entry.first.Scalar();
+      claim(used, entry.first, "parameters." + name, name);
+      m.parameters[name] = number(entry.second, "parameters." + name);
     }
+  }
+
+  void read_states(const YAML::Node& root, NonlinearModel& m, std::set<std::string>& used) const {
     if (!root["states"]) fail(root, "states", "missing");
     const YAML::Node states = root["states"];
     if (!states.IsSequence() || states.size() == 0)
@@ -74,7 +93,7 @@ class NonlinearReader : public detail::YamlReader {
       require_keys(states[i], field, {"name", "guess", "drift"});
       if (!states[i]["name"]) fail(states[i], field + ".name", "missing");
       const std::string name = text(states[i]["name"], field + ".name");
-      claim(states[i]["name"], field + ".name", name);
+      claim(used, states[i]["name"], field + ".name", name);
       m.states.push_back(name);
       guess.push_back(states[i]["guess"] ? number(states[i]["guess"], field + ".guess") : 0.0);
       bool drift = false;
@@ -87,20 +106,26 @@ class NonlinearReader : public detail::YamlReader {
       m.system.drift.push_back(drift);
     }
     m.guess = Eigen::Map<Eigen::VectorXd>(guess.data(), static_cast<Eigen::Index>(guess.size()));
-    if (root["inputs"]) {
-      const YAML::Node inputs = root["inputs"];
-      if (!inputs.IsSequence()) fail(inputs, "inputs", "expected a list of {name, nominal}");
-      for (std::size_t i = 0; i < inputs.size(); ++i) {
-        const std::string field = "inputs[" + std::to_string(i) + "]";
-        require_keys(inputs[i], field, {"name", "nominal"});
-        if (!inputs[i]["name"]) fail(inputs[i], field + ".name", "missing");
-        const std::string name = text(inputs[i]["name"], field + ".name");
-        claim(inputs[i]["name"], field + ".name", name);
-        m.inputs.push_back(name);
-        m.nominal_inputs.push_back(
-            inputs[i]["nominal"] ? text(inputs[i]["nominal"], field + ".nominal") : "0");
-      }
+  }
+
+  void read_inputs(const YAML::Node& root, NonlinearModel& m, std::set<std::string>& used) const {
+    if (!root["inputs"]) return;
+    const YAML::Node inputs = root["inputs"];
+    if (!inputs.IsSequence()) fail(inputs, "inputs", "expected a list of {name, nominal}");
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const std::string field = "inputs[" + std::to_string(i) + "]";
+      require_keys(inputs[i], field, {"name", "nominal"});
+      if (!inputs[i]["name"]) fail(inputs[i], field + ".name", "missing");
+      const std::string name = text(inputs[i]["name"], field + ".name");
+      claim(used, inputs[i]["name"], field + ".name", name);
+      m.inputs.push_back(name);
+      m.nominal_inputs.push_back(
+          inputs[i]["nominal"] ? text(inputs[i]["nominal"], field + ".nominal") : "0");
     }
+  }
+
+  // One expression per state, in state order; returns their nodes for the messages.
+  std::vector<YAML::Node> read_equations(const YAML::Node& root, NonlinearModel& m) const {
     if (!root["equations"]) fail(root, "equations", "missing");
     const YAML::Node equations = root["equations"];
     if (!equations.IsMap())
@@ -121,12 +146,9 @@ class NonlinearReader : public detail::YamlReader {
     for (std::size_t k = 0; k < m.states.size(); ++k)
       if (m.equations[k].empty())
         fail(equations, "equations", "no equation for state '" + m.states[k] + "'");
-
-    compile(m, equation_nodes, inputs_nodes(root));
-    return m;
+    return equation_nodes;
   }
 
- private:
   std::vector<YAML::Node> inputs_nodes(const YAML::Node& root) const {
     std::vector<YAML::Node> nodes;
     if (root["inputs"])
@@ -135,31 +157,34 @@ class NonlinearReader : public detail::YamlReader {
     return nodes;
   }
 
-  void compile(NonlinearModel& m, const std::vector<YAML::Node>& equation_nodes,
-               const std::vector<YAML::Node>& input_nodes) const {
+  // Defines t, the parameters, pi and (with_states) the state and input variables in p.
+  static void prepare(const NonlinearModel& m, Evaluator& e, mu::Parser& p, bool with_states) {
+    p.DefineVar("t", &e.t);
+    for (const auto& [name, value] : m.parameters)
+      p.DefineConst(name, value);
+    if (!m.parameters.count("pi")) p.DefineConst("pi", floquet::pi);
+    if (!with_states) return;
+    for (std::size_t i = 0; i < m.states.size(); ++i)
+      p.DefineVar(m.states[i], &e.x[i]);
+    for (std::size_t i = 0; i < m.inputs.size(); ++i)
+      p.DefineVar(m.inputs[i], &e.u[i]);
+  }
+
+  // Every expression compiled and evaluated once (the nominal inputs at t = 0, the equations at
+  // the guess), so that unknown names and non-finite values are reported with their node.
+  std::shared_ptr<Evaluator> compile(const NonlinearModel& m,
+                                     const std::vector<YAML::Node>& equation_nodes,
+                                     const std::vector<YAML::Node>& input_nodes) const {
     auto e = std::make_shared<Evaluator>();
     e->x.assign(m.states.size(), 0.0);
     e->u.assign(m.inputs.size(), 0.0);
     e->equations.resize(m.states.size());
     e->nominal.resize(m.inputs.size());
-    auto prepare = [&](mu::Parser& p, bool with_states) {
-      p.DefineVar("t", &e->t);
-      for (const auto& [name, value] : m.parameters)
-        p.DefineConst(name, value);
-      if (!m.parameters.count("pi")) p.DefineConst("pi", floquet::pi);
-      if (with_states) {
-        for (std::size_t i = 0; i < m.states.size(); ++i)
-          p.DefineVar(m.states[i], &e->x[i]);
-        for (std::size_t i = 0; i < m.inputs.size(); ++i)
-          p.DefineVar(m.inputs[i], &e->u[i]);
-      }
-    };
-    // Nominal inputs: functions of t and the parameters only.
     e->t = 0.0;
     for (std::size_t i = 0; i < m.inputs.size(); ++i) {
       const std::string field = "inputs[" + std::to_string(i) + "].nominal";
       try {
-        prepare(e->nominal[i], false);
+        prepare(m, *e, e->nominal[i], false);
         e->nominal[i].SetExpr(m.nominal_inputs[i]);
         e->u[i] = e->nominal[i].Eval();
       } catch (const mu::Parser::exception_type& error) {
@@ -176,7 +201,7 @@ class NonlinearReader : public detail::YamlReader {
       const std::string field = "equations." + m.states[k];
       double value = 0.0;
       try {
-        prepare(e->equations[k], true);
+        prepare(m, *e, e->equations[k], true);
         e->equations[k].SetExpr(m.equations[k]);
         value = e->equations[k].Eval();
       } catch (const mu::Parser::exception_type& error) {
@@ -186,7 +211,11 @@ class NonlinearReader : public detail::YamlReader {
         fail(equation_nodes[k], field,
              "\"" + m.equations[k] + "\" is not finite at the guess (t = 0)");
     }
+    return e;
+  }
 
+  // The NonlinearSystem's callables evaluate the compiled expressions.
+  static void bind_system(NonlinearModel& m, const std::shared_ptr<Evaluator>& e) {
     NonlinearSystem& s = m.system;
     s.period = m.period;
     s.states = static_cast<Eigen::Index>(m.states.size());

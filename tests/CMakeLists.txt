@@ -17,7 +17,9 @@ add_executable(test_periodic
   periodic/test_floquet_factors.cpp
   periodic/test_pole_placement.cpp
   periodic/test_linearize.cpp
-  periodic/test_nonlinear_model_file.cpp)
+  periodic/test_nonlinear_model_file.cpp
+  periodic/test_status.cpp
+  periodic/test_spectrum.cpp)
 target_include_directories(test_periodic PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
 target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_periodic PRIVATE

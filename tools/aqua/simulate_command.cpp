@@ -35,19 +35,12 @@ void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v,
   w.key(key).inline_array(v, static_cast<std::size_t>(n));
 }
 
-int run(const SimulateArguments& a, const CLI::App& command) {
+SimulationOptions simulation_options(const SimulateArguments& a) {
   using floquet::InputError;
-  const VehicleParameters parameters = load(a.model);
-  const bool gait_mode = command.count("--amplitude-deg") > 0 || command.count("--period") > 0;
-  const bool force_mode = !a.force.empty();
-  if (gait_mode == force_mode)
-    throw InputError("", "--amplitude-deg/--period/--force",
-                     "give either --amplitude-deg and --period, or --force");
   SimulationOptions options;
   options.duration = a.duration;
   options.output_interval = a.output_interval;
   options.paddle = paddle_options(a.model);
-
   options.motor = motor_model(a.model);
   options.relative_tolerance = a.relative_tolerance;
   options.absolute_tolerance = a.relative_tolerance * 1e-2;
@@ -57,84 +50,91 @@ int run(const SimulateArguments& a, const CLI::App& command) {
   options.current.end = a.current_end;
   if (!std::isfinite(a.current_speed) || a.current_speed < 0.0)
     throw InputError("", "--current-speed", "must be >= 0 (m/s)");
-  InitialConditions initial;
-  if (!std::isfinite(a.initial_speed)) throw InputError("", "--initial-speed", "must be finite");
-  initial.nu[0] = a.initial_speed;
+  return options;
+}
 
-  SimulationResult result;
-  std::string description;
-  if (gait_mode) {
-    if (command.count("--amplitude-deg") == 0 || command.count("--period") == 0)
-      throw InputError("", "--amplitude-deg/--period", "give both");
-    if (!std::isfinite(a.amplitude_deg) || a.amplitude_deg < 0.0)
-      throw InputError("", "--amplitude-deg", "must be >= 0 (full sweep, degrees)");
-    std::array<double, paddle_count> offsets;
-    offsets.fill(90.0 * degrees);
-    if (!a.offsets_deg.empty()) {
-      const std::vector<double> v = parse_list(a.offsets_deg, "--offset-deg");
-      if (v.size() != 1 && v.size() != paddle_count)
-        throw InputError("", "--offset-deg",
-                         "give one offset for all paddles or six (front_left, front_right, "
-                         "middle_left, middle_right, back_left, back_right), got " +
-                             std::to_string(v.size()));
-      for (int i = 0; i < paddle_count; ++i)
-        offsets[i] = v[v.size() == 1 ? 0 : i] * degrees;
-    }
-    const Gait gait = symmetric_gait(parameters, a.amplitude_deg * degrees, a.period, offsets);
-    result = simulate(parameters, gait, initial, options);
-    char buffer[160];
-    std::snprintf(buffer, sizeof buffer, "paddle motion A = %.4g deg, P = %.4g s", a.amplitude_deg,
-                  a.period);
-    description = buffer;
-  } else {
-    const std::vector<double> f = parse_list(a.force, "--force");
-    if (f.size() != 6)
-      throw InputError("", "--force", "expected six values Fx,Fy,Fz,Mx,My,Mz (N, N m)");
-    const Vector6 force = Eigen::Map<const Vector6>(f.data());
-    const ReverseSolution at_start = reverse_model(parameters, force, a.initial_speed);
-    if (!at_start.converged())
-      for (const PaddleMotion& m : at_start.paddles)
-        if (m.status == PaddleMotionStatus::fallback)
-          throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);
-    CommandSchedule schedule;
-    schedule.interval = a.update_interval > 0.0 ? a.update_interval : parameters.gait.P0;
-    schedule.update = [&](double, const VehicleState& x) {
-      return reverse_model(parameters, force, x[6]).gait(parameters);
-    };
-    result = simulate(parameters, schedule, initial, options);
-    description = "force command through the reverse model, updated every " +
-                  std::to_string(schedule.interval) + " s";
+// --amplitude-deg, --period and --offset-deg as a symmetric gait.
+Gait commanded_gait(const SimulateArguments& a, const CLI::App& command,
+                    const VehicleParameters& parameters) {
+  using floquet::InputError;
+  if (command.count("--amplitude-deg") == 0 || command.count("--period") == 0)
+    throw InputError("", "--amplitude-deg/--period", "give both");
+  if (!std::isfinite(a.amplitude_deg) || a.amplitude_deg < 0.0)
+    throw InputError("", "--amplitude-deg", "must be >= 0 (full sweep, degrees)");
+  std::array<double, paddle_count> offsets;
+  offsets.fill(90.0 * degrees);
+  if (!a.offsets_deg.empty()) {
+    const std::vector<double> v = parse_list(a.offsets_deg, "--offset-deg");
+    if (v.size() != 1 && v.size() != paddle_count)
+      throw InputError("", "--offset-deg",
+                       "give one offset for all paddles or six (front_left, front_right, "
+                       "middle_left, middle_right, back_left, back_right), got " +
+                           std::to_string(v.size()));
+    for (int i = 0; i < paddle_count; ++i)
+      offsets[i] = v[v.size() == 1 ? 0 : i] * degrees;
   }
-  if (!a.out.empty()) floquet::write_file_atomically(a.out, trajectory_csv(result));
+  return symmetric_gait(parameters, a.amplitude_deg * degrees, a.period, offsets);
+}
 
+// --force through the reverse model, re-solved at every update with the current surge speed.
+SimulationResult simulate_force_command(const SimulateArguments& a,
+                                        const VehicleParameters& parameters,
+                                        const InitialConditions& initial,
+                                        const SimulationOptions& options,
+                                        std::string& description) {
+  using floquet::InputError;
+  const std::vector<double> f = parse_list(a.force, "--force");
+  if (f.size() != 6)
+    throw InputError("", "--force", "expected six values Fx,Fy,Fz,Mx,My,Mz (N, N m)");
+  const Vector6 force = Eigen::Map<const Vector6>(f.data());
+  const ReverseSolution at_start = reverse_model(parameters, force, a.initial_speed);
+  if (!at_start.converged())
+    for (const PaddleMotion& m : at_start.paddles)
+      if (m.status == PaddleMotionStatus::fallback)
+        throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);
+  CommandSchedule schedule;
+  schedule.interval = a.update_interval > 0.0 ? a.update_interval : parameters.gait.P0;
+  schedule.update = [&](double, const VehicleState& x) {
+    return reverse_model(parameters, force, x[6]).gait(parameters);
+  };
+  description = "force command through the reverse model, updated every " +
+                std::to_string(schedule.interval) + " s";
+  return simulate(parameters, schedule, initial, options);
+}
+
+void print_json(const SimulateArguments& a, const VehicleParameters& parameters,
+                const SimulationResult& result) {
   const MotionSummary& s = result.summary;
   const TrajectorySample& last = result.samples.back();
-  if (a.json) {
-    floquet::cli::JsonWriter w;
-    w.begin_object();
-    w.key("params").value(parameters.source);
-    w.key("duration").value(a.duration);
-    w.key("mean_speed").value(s.mean_speed);
-    w.key("window_start").value(s.window_start);
-    w.key("window_end").value(s.window_end);
-    w.key("periods").value(s.periods);
-    w.key("period").value(s.period);
-    w.key("speed_drift").value(s.speed_drift);
-    write_vector(w, "mean_velocity", s.mean_velocity.data(), 6);
-    write_vector(w, "velocity_amplitude", s.velocity_amplitude.data(), 6);
-    write_vector(w, "angle_amplitude", s.angle_amplitude.data(), 3);
-    write_vector(w, "mean_force", s.mean_force.data(), 6);
-    write_vector(w, "final_eta", last.x.data(), 6);
-    write_vector(w, "final_nu", last.x.data() + 6, 6);
-    w.key("max_tip_deflection").value(s.max_tip_deflection);
-    w.key("steps").value(result.steps);
-    w.key("evaluations").value(result.evaluations);
-    w.key("rows").value(static_cast<long long>(result.samples.size()));
-    w.key("out").value(a.out);
-    w.end_object();
-    std::cout << w.str() << "\n";
-    return 0;
-  }
+  floquet::cli::JsonWriter w;
+  w.begin_object();
+  w.key("params").value(parameters.source);
+  w.key("duration").value(a.duration);
+  w.key("mean_speed").value(s.mean_speed);
+  w.key("window_start").value(s.window_start);
+  w.key("window_end").value(s.window_end);
+  w.key("periods").value(s.periods);
+  w.key("period").value(s.period);
+  w.key("speed_drift").value(s.speed_drift);
+  write_vector(w, "mean_velocity", s.mean_velocity.data(), 6);
+  write_vector(w, "velocity_amplitude", s.velocity_amplitude.data(), 6);
+  write_vector(w, "angle_amplitude", s.angle_amplitude.data(), 3);
+  write_vector(w, "mean_force", s.mean_force.data(), 6);
+  write_vector(w, "final_eta", last.x.data(), 6);
+  write_vector(w, "final_nu", last.x.data() + 6, 6);
+  w.key("max_tip_deflection").value(s.max_tip_deflection);
+  w.key("steps").value(result.steps);
+  w.key("evaluations").value(result.evaluations);
+  w.key("rows").value(static_cast<long long>(result.samples.size()));
+  w.key("out").value(a.out);
+  w.end_object();
+  std::cout << w.str() << "\n";
+}
+
+void print_text(const SimulateArguments& a, const VehicleParameters& parameters,
+                const SimulationResult& result, const std::string& description) {
+  const MotionSummary& s = result.summary;
+  const TrajectorySample& last = result.samples.back();
   std::printf("aqua simulate: %.6g s, %s (parameters: %s)\n", a.duration, description.c_str(),
               parameters.source.c_str());
   std::printf(
@@ -154,6 +154,37 @@ int run(const SimulateArguments& a, const CLI::App& command) {
               result.steps, result.evaluations, s.max_tip_deflection / degrees);
   if (!a.out.empty())
     std::printf("trajectory: %s (%zu rows)\n", a.out.c_str(), result.samples.size());
+}
+
+int run(const SimulateArguments& a, const CLI::App& command) {
+  using floquet::InputError;
+  const VehicleParameters parameters = load(a.model);
+  const bool gait_mode = command.count("--amplitude-deg") > 0 || command.count("--period") > 0;
+  const bool force_mode = !a.force.empty();
+  if (gait_mode == force_mode)
+    throw InputError("", "--amplitude-deg/--period/--force",
+                     "give either --amplitude-deg and --period, or --force");
+  const SimulationOptions options = simulation_options(a);
+  InitialConditions initial;
+  if (!std::isfinite(a.initial_speed)) throw InputError("", "--initial-speed", "must be finite");
+  initial.nu[0] = a.initial_speed;
+
+  SimulationResult result;
+  std::string description;
+  if (gait_mode) {
+    result = simulate(parameters, commanded_gait(a, command, parameters), initial, options);
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "paddle motion A = %.4g deg, P = %.4g s", a.amplitude_deg,
+                  a.period);
+    description = buffer;
+  } else {
+    result = simulate_force_command(a, parameters, initial, options, description);
+  }
+  if (!a.out.empty()) floquet::write_file_atomically(a.out, trajectory_csv(result));
+  if (a.json)
+    print_json(a, parameters, result);
+  else
+    print_text(a, parameters, result, description);
   return 0;
 }
 

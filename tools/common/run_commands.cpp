@@ -4,6 +4,7 @@
 #include <new>
 
 #include "floquet/errors.hpp"
+#include "floquet/linalg/errors.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -34,6 +35,10 @@ int run_commands(CLI::App& app, int argc, char** argv,
     std::cerr << program << ": error: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const NumericalError& e) {
+    std::cerr << program << ": numerical failure: " << one_line(e.what()) << "\n";
+    return 1;
+  } catch (const linalg::LinalgError& e) {
+    // The periodic layer translates kernel errors; this is the last line of defence.
     std::cerr << program << ": numerical failure: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const std::bad_alloc&) {

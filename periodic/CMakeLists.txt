@@ -1,3 +1,12 @@
+# Internal, header-only: the validating YAML/JSON reader (floquet::detail::YamlReader). Its header
+# lives outside the public include directory (internal/include/floquet/internal/) so that only
+# targets that link floquet_yaml explicitly — the periodic layer itself and the vehicle layer, both
+# PRIVATE — can include it. It needs floquet::periodic's public headers (errors, Matrix Market).
+add_library(floquet_yaml INTERFACE)
+add_library(floquet::yaml ALIAS floquet_yaml)
+target_include_directories(floquet_yaml INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal/include)
+target_link_libraries(floquet_yaml INTERFACE yaml-cpp Eigen3::Eigen)
+
 add_library(floquet_periodic
   src/errors.cpp
   src/periodic_matrix.cpp
@@ -18,4 +27,4 @@ add_library(floquet::periodic ALIAS floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE floquet_warnings yaml-cpp Threads::Threads Boost::headers muparser::muparser)
+  PRIVATE floquet_warnings floquet::yaml yaml-cpp Threads::Threads Boost::headers muparser::muparser)

@@ -1,10 +1,15 @@
 include(GoogleTest)
 
+# Shared fixtures: test_support.hpp (folders, bad-model corpus, exponent distances, temporary
+# folders), lyapunov.hpp and synthetic_lyapunov_models.hpp (systems with known exponents).
+set(FLOQUET_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 add_executable(test_linalg
   lib/test_expm.cpp
   lib/test_logm.cpp
   lib/test_eigen.cpp
-  lib/test_periodic_schur.cpp)
+  lib/test_periodic_schur.cpp
+  lib/test_gauss_legendre.cpp)
 target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
 gtest_discover_tests(test_linalg DISCOVERY_TIMEOUT 60)
 
@@ -18,7 +23,7 @@ add_executable(test_periodic
   periodic/test_pole_placement.cpp
   periodic/test_linearize.cpp
   periodic/test_nonlinear_model_file.cpp)
-target_include_directories(test_periodic PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
+target_include_directories(test_periodic PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_periodic PRIVATE
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
@@ -26,6 +31,7 @@ target_compile_definitions(test_periodic PRIVATE
 gtest_discover_tests(test_periodic DISCOVERY_TIMEOUT 60)
 
 add_executable(test_cli tools/test_cli.cpp)
+target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
@@ -46,6 +52,7 @@ target_compile_definitions(test_vehicle PRIVATE
 gtest_discover_tests(test_vehicle DISCOVERY_TIMEOUT 60)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
+target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_aqua_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_aqua_cli PRIVATE
   AQUA_CLI="$<TARGET_FILE:aqua>"

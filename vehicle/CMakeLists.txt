@@ -1,5 +1,7 @@
 # The Aqua vehicle layer (namespace aqua): parameters, body and paddle models, reverse model,
-# simulator. Depends on the periodic layer only (errors, YAML reading, atomic output).
+# simulator. Depends on the periodic layer (errors, atomic output) and, privately, on the internal
+# YAML reader floquet::yaml (so that both file formats report errors the same way:
+# file:line: key path: reason) and the kernels of floquet::linalg (Gauss–Legendre nodes).
 add_library(floquet_vehicle
   src/params.cpp
   src/body.cpp
@@ -14,9 +16,6 @@ add_library(floquet_vehicle
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# The periodic layer's internal YAML reader is shared so that both file formats report errors the
-# same way (file:line: key path: reason).
-target_include_directories(floquet_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/periodic/src)
 target_link_libraries(floquet_vehicle
   PUBLIC floquet::periodic Eigen3::Eigen
-  PRIVATE floquet_warnings yaml-cpp Boost::headers)
+  PRIVATE floquet_warnings floquet::yaml floquet::linalg yaml-cpp Boost::headers)

@@ -180,14 +180,14 @@ SteadyState periodic_steady_state(const NonlinearSystem& system, const Eigen::Ve
 namespace {
 
 struct PhaseSamples {
-  Eigen::VectorXd mean_state, mean_input;  // orbit means of |x| and |u*| (thesis perturbations)
+  Eigen::VectorXd mean_state, mean_input;  // orbit means of |x| and |u*| (averaged perturbations)
   std::vector<double> times;
   std::vector<Eigen::VectorXd> orbit;
   std::vector<Eigen::MatrixXd> A, B;
 };
 
-// Jacobians along the orbit at `phases` phases. The thesis perturbations come from the orbit means
-// of `reference` when given (so that a finer repetition perturbs by the same amounts).
+// Jacobians along the orbit at `phases` phases. The averaged perturbations come from the orbit
+// means of `reference` when given (so that a finer repetition perturbs by the same amounts).
 PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x0, int phases,
                               const LinearizationOptions& options,
                               const PhaseSamples* reference = nullptr) {
@@ -202,8 +202,8 @@ PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x
     out.times.push_back(t);
     out.orbit.push_back(x);
   }
-  // Perturbation sizes: per phase and state (central), or one per state from the orbit (thesis).
-  const bool thesis = options.method == JacobianMethod::thesis;
+  // Perturbation sizes: per phase and state (central), or one per state from the orbit (averaged).
+  const bool averaged = options.method == JacobianMethod::averaged_perturbation;
   Eigen::VectorXd mean_state = Eigen::VectorXd::Zero(n), mean_input = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < phases; ++i) {
     mean_state += out.orbit[i].cwiseAbs() / phases;
@@ -213,17 +213,17 @@ PhaseSamples sample_jacobians(const NonlinearSystem& s, const Eigen::VectorXd& x
   out.mean_state = mean_state;
   out.mean_input = mean_input;
   auto step = [&](double value, double mean) {
-    return thesis ? options.thesis_fraction * std::max(mean, options.thesis_floor)
-                  : options.step_scale * std::max(std::abs(value), 1.0);
+    return averaged ? options.perturbation_fraction * std::max(mean, options.perturbation_floor)
+                    : options.step_scale * std::max(std::abs(value), 1.0);
   };
-  // ∂g/∂z_j by a central difference, or the thesis's one-sided rate response.
+  // ∂g/∂z_j by a central difference, or the averaged perturbation's one-sided rate response.
   auto column = [&](auto&& g, Eigen::VectorXd z, Eigen::Index j, double h) -> Eigen::VectorXd {
     const double base = z[j];
     z[j] = base + h;
     const Eigen::VectorXd plus = g(z);
-    z[j] = thesis ? base : base - h;
+    z[j] = averaged ? base : base - h;
     const Eigen::VectorXd other = g(z);
-    return (plus - other) / (thesis ? h : 2.0 * h);
+    return (plus - other) / (averaged ? h : 2.0 * h);
   };
   for (int i = 0; i < phases; ++i) {
     const double t = out.times[i];

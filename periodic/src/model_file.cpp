@@ -12,8 +12,8 @@
 
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/internal/yaml_reader.hpp"
 #include "floquet/matrix_market.hpp"
-#include "yaml_reader.hpp"
 
 namespace floquet {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "floquet/errors.hpp"
-#include "yaml_reader.hpp"
+#include "floquet/internal/yaml_reader.hpp"
 
 namespace floquet {
 namespace {

@@ -5,8 +5,10 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "floquet/errors.hpp"
+#include "floquet/linalg/gauss_legendre.hpp"
 
 namespace floquet {
 namespace {
@@ -42,12 +44,6 @@ double reduce(double t, double period) {
   if (r >= period) r = 0.0;
   return r;
 }
-
-// Nodes and weights of 5-point Gauss–Legendre on [0, 1].
-constexpr double gauss5_nodes[5] = {0.04691007703066800, 0.2307653449471585, 0.5,
-                                    0.7692346550528415, 0.9530899229693320};
-constexpr double gauss5_weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444,
-                                      0.2393143352496832, 0.1184634425280945};
 
 }  // namespace
 
@@ -209,7 +205,9 @@ Eigen::MatrixXd PeriodicMatrix::mean() const {
 }
 
 Eigen::MatrixXd PeriodicMatrix::integrate_mean() const {
-  // Composite Gauss–Legendre, 64 panels of 5 nodes per segment between breakpoints.
+  // Composite Gauss–Legendre, 64 panels of 5 nodes (order 10) per segment between breakpoints.
+  std::vector<double> nodes, weights;  // on [0, 1]
+  linalg::gauss_legendre(5, 0.0, 1.0, nodes, weights);
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(rows_, cols_);
   Eigen::MatrixXd value;
   const int panels = 64;
@@ -219,8 +217,8 @@ Eigen::MatrixXd PeriodicMatrix::integrate_mean() const {
     const double width = (b - a) / panels;
     for (int k = 0; k < panels; ++k)
       for (int q = 0; q < 5; ++q) {
-        evaluate(a + (k + gauss5_nodes[q]) * width, value);
-        sum += (gauss5_weights[q] * width) * value;
+        evaluate(a + (k + nodes[q]) * width, value);
+        sum += (weights[q] * width) * value;
       }
   }
   return sum / period_;

@@ -10,7 +10,7 @@
 #include "floquet/model_file.hpp"
 #include "floquet/monodromy.hpp"
 #include "lyapunov.hpp"
-#include "lyapunov_vehicle.hpp"
+#include "synthetic_lyapunov_models.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -178,13 +178,13 @@ TEST(Exponents, LyapunovTransformedSystemsKeepTheirExponents) {
             1e-10);
 }
 
-TEST(Exponents, TwelveStateVehicleExampleMatchesItsLtiSystem) {
-  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
+TEST(Exponents, TwelveStateSyntheticExampleMatchesItsLtiSystem) {
+  const Model m = load_model(examples_dir() / "synthetic-12-state.yaml");
   const ExponentResult r = poincare_exponents(m.A);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(
       relative_exponent_error(
-          r.exponents, linalg::eigenvalues(floquet::examples::vehicle_lti_matrix()), m.period),
+          r.exponents, linalg::eigenvalues(floquet::testing::synthetic_lti_matrix()), m.period),
       1e-10);
   EXPECT_EQ(r.stability, Stability::marginal);  // the position integrators have exponent 0
 }
@@ -260,14 +260,14 @@ TEST(Exponents, ErrorEstimateTracksTheActualError) {
 TEST(Exponents, AutomaticEstimateIsHonestOnModelsWithKnownExponents) {
   // The reported estimate must not understate the actual error (beyond a small factor), and the
   // actual error must meet the tolerance.
-  const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::examples::vehicle_lti_matrix());
+  const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::testing::synthetic_lti_matrix());
   Eigen::VectorXcd markus(2);
   markus << 0.5, -1.0;
   Eigen::VectorXcd colaneri(2);
   colaneri << 0.0, -24.0;
   const std::vector<std::pair<std::string, Eigen::VectorXcd>> cases{
-      {"vehicle-12-state.yaml", lti},
-      {"vehicle-12-state-rotating.yaml", lti},
+      {"synthetic-12-state.yaml", lti},
+      {"synthetic-12-state-rotating.yaml", lti},
       {"markus-yamabe.yaml", markus},
       {"colaneri-stiff.yaml", colaneri}};
   for (const auto& [file, exact] : cases) {
@@ -297,7 +297,7 @@ TEST(Exponents, StepCapGivesAWarning) {
 }
 
 TEST(Exponents, ResultsDoNotDependOnTheThreadCount) {
-  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
+  const Model m = load_model(examples_dir() / "synthetic-12-state.yaml");
   ExponentOptions one, two;
   one.steps = two.steps = 512;  // enough work for two threads to be used
   one.threads = 1;

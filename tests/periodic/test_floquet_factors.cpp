@@ -83,7 +83,7 @@ TEST(FloquetFactors, FactorizeTheExampleModels) {
       {"mathieu-stable.yaml", FactorPeriodicity::periodic},
       {"mathieu-unstable.yaml", FactorPeriodicity::antiperiodic},
       {"meissner.yaml", FactorPeriodicity::antiperiodic},
-      {"vehicle-12-state.yaml", FactorPeriodicity::periodic}};
+      {"synthetic-12-state.yaml", FactorPeriodicity::periodic}};
   for (const auto& [file, periodicity] : cases) {
     SCOPED_TRACE(file);
     expect_valid_factors(load_model(examples_dir() / file).A, periodicity);
@@ -151,7 +151,7 @@ TEST(FloquetFactors, DefectiveMonodromyFallsBackToTheLogarithm) {
 
 TEST(FloquetFactors, InverseFitReproducesTheInverseToItsReportedResidual) {
   for (const char* file :
-       {"damped-mathieu.yaml", "vehicle-12-state.yaml", "mathieu-unstable.yaml"}) {
+       {"damped-mathieu.yaml", "synthetic-12-state.yaml", "mathieu-unstable.yaml"}) {
     SCOPED_TRACE(file);
     const Model m = load_model(examples_dir() / file);
     for (int harmonics : {1, 3, 12}) {

@@ -73,13 +73,13 @@ TEST(Linearize, RecoversAKnownOrbitAndItsLinearization) {
   EXPECT_TRUE(r.warnings.empty());
 }
 
-TEST(Linearize, ThesisMethodIsTheOneSidedFinitePerturbation) {
+TEST(Linearize, AveragedPerturbationIsTheOneSidedFinitePerturbation) {
   // On the known orbit f = A e + N(e), N = (e0 e1, e2²/2, −e0²): a one-sided perturbation δ_j of
   // state j gives A(:, j) + N(δ_j e_j)/δ_j, i.e. A(2,0) − δ_0 and A(1,2) + δ_2/2, with
   // δ_j = 0.1 · mean_i |x*_j(t_i)| (thesis eqs. 2.35–2.36, 10 % of the nominal value).
   const KnownOrbit k;
   LinearizationOptions options;
-  options.method = JacobianMethod::thesis;
+  options.method = JacobianMethod::averaged_perturbation;
   options.phases = 16;
   options.harmonics = 2;
   const Linearization r = linearize(k.system(), k.orbit(0.0), options);

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "floquet/errors.hpp"
-#include "lyapunov_vehicle.hpp"
+#include "synthetic_lyapunov_models.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -139,11 +139,11 @@ TEST(ModelFile, ReadsMatrixMarketReferences) {
   EXPECT_EQ(m.A.harmonics()[0].cos(1, 0), 0.5);
 }
 
-TEST(ModelFile, ShippedVehicleModelsAreTheGeneratorOutput) {
-  expect_same(load_model(examples_dir() / "vehicle-12-state.yaml").A,
-              floquet::examples::vehicle_periodic_matrix());
-  expect_same(load_model(examples_dir() / "vehicle-12-state-rotating.yaml").A,
-              floquet::examples::rotating_vehicle_periodic_matrix());
+TEST(ModelFile, ShippedSyntheticModelsAreTheGeneratorOutput) {
+  expect_same(load_model(examples_dir() / "synthetic-12-state.yaml").A,
+              floquet::testing::synthetic_periodic_matrix());
+  expect_same(load_model(examples_dir() / "synthetic-12-state-rotating.yaml").A,
+              floquet::testing::rotating_synthetic_periodic_matrix());
 }
 
 TEST(ModelFile, EveryBadModelGivesItsOwnMessage) {

@@ -8,7 +8,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/linalg/expm.hpp"
 #include "lyapunov.hpp"
-#include "lyapunov_vehicle.hpp"
+#include "synthetic_lyapunov_models.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ TEST(Monodromy, ConstantSystemIsExactForAnyStepCount) {
 
 TEST(Monodromy, FactorsAreIdenticalForAnyThreadCount) {
   // Large enough (12 states, 1024 steps) that two threads are really used.
-  const PeriodicMatrix A = floquet::examples::vehicle_periodic_matrix();
+  const PeriodicMatrix A = floquet::testing::synthetic_periodic_matrix();
   SteppingOptions one, two;
   one.steps = two.steps = 1024;
   one.threads = 1;

@@ -75,8 +75,8 @@ TEST(PolePlacement, DampedMathieuWithOneInput) {
   EXPECT_GT(r.conditioning, 1e-3);
 }
 
-TEST(PolePlacement, TwelveStateVehicleWithSixInputs) {
-  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
+TEST(PolePlacement, TwelveStateSyntheticModelWithSixInputs) {
+  const Model m = load_model(examples_dir() / "synthetic-12-state.yaml");
   ASSERT_TRUE(m.B.has_value());
   auto check = [&](const PlacementRequest& request) {
     const PlacementResult r = place_exponents(m.A, *m.B, request);

@@ -12,7 +12,7 @@
 #include "floquet/model_file.hpp"
 #include "floquet/monodromy.hpp"
 #include "lyapunov.hpp"
-#include "lyapunov_vehicle.hpp"
+#include "synthetic_lyapunov_models.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -152,7 +152,7 @@ TEST(StepRules, PimHandlesResonance) {
 }
 
 TEST(StepRules, PimAndMagnus6AgreeOnTheTwelveStateModelToPimRichardsonAccuracy) {
-  const Model m = load_model(examples_dir() / "vehicle-12-state.yaml");
+  const Model m = load_model(examples_dir() / "synthetic-12-state.yaml");
   auto run = [&](StepRule rule, int steps) {
     ExponentOptions options;
     options.rule = rule;
@@ -162,7 +162,7 @@ TEST(StepRules, PimAndMagnus6AgreeOnTheTwelveStateModelToPimRichardsonAccuracy) 
   const ExponentResult m6 = poincare_exponents(m.A);
   const ExponentResult rich = run(StepRule::pim_richardson, 4096);
   const ExponentResult pim = run(StepRule::pim, 8192);
-  const Eigen::VectorXcd exact = linalg::eigenvalues(floquet::examples::vehicle_lti_matrix());
+  const Eigen::VectorXcd exact = linalg::eigenvalues(floquet::testing::synthetic_lti_matrix());
   auto distance = [](const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
     double worst = 0.0;
     for (Eigen::Index i = 0; i < a.size(); ++i) {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "../periodic/test_support.hpp"
+#include "test_support.hpp"
 
 namespace floquet::testing {
 

@@ -191,7 +191,7 @@ TEST(Cli, PlaceWritesGainTableAndSidecar) {
   TemporaryFolder folder;
   const std::string out = (folder.path() / "gains.csv").string();
   const CliRun r =
-      floquet_cli({"place", (examples_dir() / "vehicle-12-state.yaml").string(), "--exponents",
+      floquet_cli({"place", (examples_dir() / "synthetic-12-state.yaml").string(), "--exponents",
                    "-1,-1.5,-2,-2.5,-3,-3.5", "--out", out, "--grid", "16"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = slurp(out);
@@ -219,30 +219,30 @@ TEST(Cli, PlaceBadInputExitsNonZeroAndLeavesNoFile) {
              "  harmonics:\n    - {order: 1, cos: [[0, 0], [0.4, 0]]}\n"
              "B:\n  constant: [[0], [0]]\n  harmonics:\n    - {order: 1, cos: [[0], [1]]}\n";
   }
-  const std::string vehicle = (examples_dir() / "vehicle-12-state.yaml").string();
+  const std::string synthetic = (examples_dir() / "synthetic-12-state.yaml").string();
   struct Case {
     std::vector<std::string> args;
     int exit_code;
     std::string words;
   };
   const std::vector<Case> cases{
-      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6", "--modes", "0,1,2,3,4,99", "--out",
+      {{"place", synthetic, "--exponents", "-1,-2,-3,-4,-5,-6", "--modes", "0,1,2,3,4,99", "--out",
         out},
        2,
        "mode 99 does not exist"},
-      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6,-7", "--out", out},
+      {{"place", synthetic, "--exponents", "-1,-2,-3,-4,-5,-6,-7", "--out", out},
        2,
        "7 exponents requested for 6 inputs"},
-      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-0.5+0.3i", "--out", out},
+      {{"place", synthetic, "--exponents", "-1,-2,-3,-4,-5,-0.5+0.3i", "--out", out},
        2,
        "needs its conjugate"},
-      {{"place", vehicle, "--exponents", "-1,-2,x,-4,-5,-6", "--out", out}, 2, "cannot read 'x'"},
+      {{"place", synthetic, "--exponents", "-1,-2,x,-4,-5,-6", "--out", out}, 2, "cannot read 'x'"},
       {{"place", (examples_dir() / "markus-yamabe.yaml").string(), "--exponents", "-1", "--out",
         out},
        2,
        "no B matrix"},
       {{"place", singular, "--exponents", "-0.5", "--out", out}, 1, "singular near t ="},
-      {{"place", vehicle, "--exponents", "-1,-2,-3,-4,-5,-6"}, 2, "--out is required"}};
+      {{"place", synthetic, "--exponents", "-1,-2,-3,-4,-5,-6"}, 2, "--out is required"}};
   for (const Case& c : cases) {
     const CliRun r = floquet_cli(c.args);
     EXPECT_EQ(r.exit_code, c.exit_code) << ::testing::PrintToString(c.args) << "\n" << r.err;
@@ -270,7 +270,23 @@ TEST(Cli, LinearizeThePendulumGivesTheMathieuExponents) {
   for (const char* key : {"\"steady_state\": ", "\"residual\": ", "\"A_mean\": ", "\"A_rms\": ",
                           "\"A_fit_residual\": ", "\"aliasing_change\": "})
     EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(json.find("\"jacobian\": \"central\""), std::string::npos) << json;
   EXPECT_NE(slurp(out).find("inputs: [\"u\"]"), std::string::npos);
+}
+
+TEST(Cli, LinearizeWithTheAveragedPerturbationJacobian) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "pendulum.yaml").string();
+  const std::string report = (folder.path() / "report.json").string();
+  const std::string nonlinear =
+      (examples_dir().parent_path() / "nonlinear" / "driven-pendulum.yaml").string();
+  const CliRun r =
+      floquet_cli({"linearize", nonlinear, "--phases", "12", "--harmonics", "2", "--jacobian",
+                   "averaged-perturbation", "--out", out, "--report", report});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = slurp(report);
+  EXPECT_NE(json.find("\"jacobian\": \"averaged-perturbation\""), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"method\""), std::string::npos) << json;
 }
 
 TEST(Cli, LinearizeBadInputExitsNonZeroAndLeavesNoFile) {
@@ -295,9 +311,16 @@ TEST(Cli, LinearizeBadInputExitsNonZeroAndLeavesNoFile) {
        2,
        "no equation for state 'omega'"},
       {{"linearize", bad("drift-not-marked.yaml"), "--out", out}, 1, "linearize: shooting"},
-      {{"linearize", bad("unknown-symbol.yaml"), "--out", out, "--method", "forward"},
+      {{"linearize", bad("unknown-symbol.yaml"), "--out", out, "--jacobian", "forward"},
+       2,
+       "--jacobian"},
+      // The Jacobian option was `--method central|thesis` before; --method is the step rule.
+      {{"linearize", bad("unknown-symbol.yaml"), "--out", out, "--method", "central"},
        2,
        "--method"},
+      {{"linearize", bad("unknown-symbol.yaml"), "--out", out, "--jacobian", "thesis"},
+       2,
+       "--jacobian"},
       {{"linearize", (examples_dir() / "damped-mathieu.yaml").string(), "--out", out},
        2,
        "floquet-nonlinear/1"}};

@@ -13,20 +13,6 @@ namespace {
 
 using std::numbers::pi;
 
-TEST(AquaPaddle, GaussLegendreIsExactToDegreeTwoNMinusOne) {
-  for (int n : {1, 2, 5, 8}) {
-    std::vector<double> x, w;
-    aqua::gauss_legendre(n, 0.0, 0.18, x, w);
-    for (int degree = 0; degree <= 2 * n - 1; ++degree) {
-      double sum = 0.0;
-      for (int k = 0; k < n; ++k)
-        sum += w[k] * std::pow(x[k], degree);
-      const double exact = std::pow(0.18, degree + 1) / (degree + 1);
-      EXPECT_NEAR(sum, exact, 1e-15 * std::max(1.0, exact)) << "n " << n << " degree " << degree;
-    }
-  }
-}
-
 TEST(AquaPaddle, StripForcesResistTheStrokeAndVanishWithoutFlow) {
   const aqua::VehicleParameters p;
   const aqua::PaddleModel model(p.paddle, p.rho);

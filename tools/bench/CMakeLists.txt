@@ -1,6 +1,6 @@
 # Benchmarks: run by hand (not by CTest), see the README's "Benchmark" section.
 add_executable(bench_monodromy bench_monodromy.cpp)
-target_include_directories(bench_monodromy PRIVATE ${PROJECT_SOURCE_DIR}/examples/programs)
+target_include_directories(bench_monodromy PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(bench_monodromy PRIVATE floquet::periodic floquet_warnings)
 target_compile_definitions(bench_monodromy PRIVATE
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"

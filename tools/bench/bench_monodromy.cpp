@@ -25,7 +25,7 @@
 #include "floquet/linalg/eigen.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/monodromy.hpp"
-#include "lyapunov_vehicle.hpp"
+#include "synthetic_lyapunov_models.hpp"
 
 namespace {
 
@@ -273,13 +273,13 @@ int main(int argc, char** argv) {
       "process) are timed in this same benchmark run.\n",
       machine().c_str());
   std::vector<Case> cases;
-  const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::examples::vehicle_lti_matrix());
-  cases.push_back({"vehicle-12-state",
-                   load_model(std::string(FLOQUET_EXAMPLES_DIR) + "/vehicle-12-state.yaml").A, lti,
-                   "eig(A_lti)"});
+  const Eigen::VectorXcd lti = linalg::eigenvalues(floquet::testing::synthetic_lti_matrix());
+  cases.push_back({"synthetic-12-state",
+                   load_model(std::string(FLOQUET_EXAMPLES_DIR) + "/synthetic-12-state.yaml").A,
+                   lti, "eig(A_lti)"});
   cases.push_back(
-      {"vehicle-12-state-rotating",
-       load_model(std::string(FLOQUET_EXAMPLES_DIR) + "/vehicle-12-state-rotating.yaml").A, lti,
+      {"synthetic-12-state-rotating",
+       load_model(std::string(FLOQUET_EXAMPLES_DIR) + "/synthetic-12-state-rotating.yaml").A, lti,
        "eig(A_lti)"});
   // Mathieu: no closed form; the reference is magnus6 at 4096 steps, cross-checked against npass.
   const PeriodicMatrix mathieu =

@@ -23,7 +23,7 @@ Action add_factors_command(CLI::App& app);
 Action add_place_command(CLI::App& app);
 
 // `floquet linearize NONLINEAR.yaml --out MODEL.yaml [--phases N] [--harmonics K]
-//  [--method central|thesis] [--report FILE.json]`
+//  [--jacobian central|averaged-perturbation] [--report FILE.json]`
 Action add_linearize_command(CLI::App& app);
 
 }  // namespace floquet::cli

@@ -18,7 +18,7 @@ struct LinearizeArguments {
   std::string model;
   std::string out;
   std::string report;
-  std::string method = "central";
+  std::string jacobian = "central";  // central | averaged-perturbation
   int phases = 24;
   int harmonics = 4;
 };
@@ -28,7 +28,7 @@ std::string report_json(const NonlinearModel& model, const Linearization& r,
   JsonWriter w;
   w.begin_object();
   w.key("model").value(model.name);
-  w.key("method").value(args.method);
+  w.key("jacobian").value(args.jacobian);
   w.key("phases").value(args.phases);
   w.key("harmonics").value(args.harmonics);
   w.key("steady_state").begin_object();
@@ -64,11 +64,14 @@ Action add_linearize_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--harmonics", args->harmonics, "highest harmonic order kept in A(t) and B(t)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option(
-         "--method", args->method,
-         "central (central differences, default) or thesis (averaged finite perturbation, thesis "
-         "eqs. 2.35-2.36)")
-      ->check(CLI::IsMember({"central", "thesis"}));
+  // The Jacobian method is --jacobian (--method means the step rule in every other command).
+  // It was `--method central|thesis` before; neither the old option nor the value `thesis` is
+  // accepted any more (docs/nonlinear-model-format.md).
+  sub->add_option("--jacobian", args->jacobian,
+                  "Jacobian method: central (central differences, default) or "
+                  "averaged-perturbation (the thesis's one-sided finite perturbation of 10 % of "
+                  "the orbit mean, eqs. 2.35-2.36)")
+      ->check(CLI::IsMember({"central", "averaged-perturbation"}));
   sub->add_option("--report", args->report,
                   "JSON report: steady state, A mean and RMS, fit residuals, aliasing");
   return [args]() {
@@ -76,7 +79,9 @@ Action add_linearize_command(CLI::App& app) {
     LinearizationOptions options;
     options.phases = args->phases;
     options.harmonics = args->harmonics;
-    options.method = args->method == "thesis" ? JacobianMethod::thesis : JacobianMethod::central;
+    options.method = args->jacobian == "averaged-perturbation"
+                         ? JacobianMethod::averaged_perturbation
+                         : JacobianMethod::central;
     options.progress = [](const std::string& line) { std::cerr << "linearize: " << line << "\n"; };
     Linearization r;
     try {

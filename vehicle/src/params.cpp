@@ -4,7 +4,7 @@
 #include <string>
 
 #include "floquet/errors.hpp"
-#include "yaml_reader.hpp"
+#include "floquet/internal/yaml_reader.hpp"
 
 namespace aqua {
 

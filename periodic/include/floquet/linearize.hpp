@@ -55,17 +55,19 @@ Eigen::VectorXd integrate_state(const NonlinearSystem& system, const Eigen::Vect
 
 enum class JacobianMethod {
   central,  // central differences with a small per-state step (methods.md §6.2); the default
-  thesis    // the thesis's averaged-perturbation procedure (eqs. 2.35–2.36): a finite one-sided
-            // perturbation of thesis_fraction times the state's mean magnitude on the orbit
-            // (at least thesis_floor), the rate responses divided by it at each phase
+  averaged_perturbation  // the thesis's averaged-perturbation procedure (eqs. 2.35–2.36): a
+                         // finite one-sided perturbation of perturbation_fraction times the
+                         // state's mean magnitude on the orbit (at least perturbation_floor), the
+                         // rate responses divided by it at each phase
 };
 
 struct LinearizationOptions {
   JacobianMethod method = JacobianMethod::central;
-  double thesis_fraction = 0.1;  // the thesis's 10 % of the nominal value
-  double thesis_floor = 0.01;    // perturbation for states whose nominal value is near 0 (SI units)
-  int phases = 24;               // N Jacobians at t_i = i P / N
-  int harmonics = 4;             // highest order K kept in the fit (N ≥ 2K + 1 resolves it)
+  // averaged_perturbation only (thesis eqs. 2.35–2.36):
+  double perturbation_fraction = 0.1;  // the thesis's 10 % of the nominal value
+  double perturbation_floor = 0.01;    // perturbation for states whose nominal value is near 0 (SI)
+  int phases = 24;                     // N Jacobians at t_i = i P / N
+  int harmonics = 4;                   // highest order K kept in the fit (N ≥ 2K + 1 resolves it)
   SteadyStateOptions steady_state;
   // Central-difference step for state j: step_scale · max(|x*_j(t_i)|, 1) (ε^{1/3} ≈ 6e-6).
   double step_scale = 6e-6;

@@ -93,8 +93,4 @@ class PaddleModel {
   double x_rigid_end_ = 0.0;  // x₉₀ of (2.13)
 };
 
-// Gauss–Legendre nodes and weights on [a, b] (n ≥ 1).
-void gauss_legendre(int n, double a, double b, std::vector<double>& nodes,
-                    std::vector<double>& weights);
-
 }  // namespace aqua

@@ -1,5 +1,5 @@
 format: floquet-model/1
-name: "vehicle-12-state (shear Lyapunov transform of an LTI model; exponents = eig(A_lti))"
+name: "synthetic-12-state (shear Lyapunov transform of an LTI model; exponents = eig(A_lti))"
 period: 0.5
 states: ["u", "v", "w", "p", "q", "r", "X", "Y", "Z", "phi", "theta", "psi"]
 inputs: ["X_force", "Y_force", "Z_force", "K_moment", "M_moment", "N_moment"]

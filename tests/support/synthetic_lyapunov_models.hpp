@@ -1,34 +1,41 @@
-// 12-state linear time-periodic models shaped like a vehicle linearization, built so that their
-// Poincaré exponents are known exactly: an LTI system z' = A_lti z (velocities u, v, w, p, q, r
-// and positions X, Y, Z, φ, θ, ψ) seen through a periodic Lyapunov transformation x = Q(t) z with
-// Q(0) = Q(P) = I. Then A(t) = Q' Q⁻¹ + Q A_lti Q⁻¹ has the exponents eig(A_lti) and the
+// Synthetic test fixtures: two 12-state linear time-periodic models with exactly known Poincaré
+// exponents, obtained by passing an LTI model through a periodic Lyapunov transformation. They are
+// not a model of the Aqua vehicle (that is vehicle/, namespace aqua); their states are only named
+// and sized like a vehicle linearization's. An LTI system z' = A_lti z (velocities u, v, w, p, q,
+// r and positions X, Y, Z, φ, θ, ψ) is seen through a periodic Lyapunov transformation x = Q(t) z
+// with Q(0) = Q(P) = I. Then A(t) = Q' Q⁻¹ + Q A_lti Q⁻¹ has the exponents eig(A_lti) and the
 // monodromy exp(A_lti P).
 //
-// vehicle_periodic_matrix(): the shear Q(t) = I + ε sin(Ωt) N with N² = 0 (so Q⁻¹ = I − ε sin(Ωt)
-// N):
+// Used by the tests (tests/periodic), the benchmark (tools/bench/bench_monodromy) and the program
+// that writes examples/models/synthetic-12-state*.yaml (examples/programs/make_synthetic_models).
+//
+// synthetic_periodic_matrix(): the shear Q(t) = I + ε sin(Ωt) N with N² = 0 (so
+// Q⁻¹ = I − ε sin(Ωt) N):
 //   A(t) = A_lti − (ε²/2) N A N + εΩ N cos Ωt + ε [N, A] sin Ωt + (ε²/2) N A N cos 2Ωt
 // — a mean plus first and second harmonics of moderate size, as a paddle-driven linearization has.
 //
-// rotating_vehicle_periodic_matrix(): the rotation Q(t) = exp(Ω G t), G = R · blockdiag(J, J, J, 0)
-// · Rᵀ, J = [[0, 1], [−1, 0]]; since G³ = −G, Q = I + sin(Ωt) G + (1 − cos Ωt) G² and
+// rotating_synthetic_periodic_matrix(): the rotation Q(t) = exp(Ω G t),
+// G = R · blockdiag(J, J, J, 0) · Rᵀ, J = [[0, 1], [−1, 0]]; since G³ = −G,
+// Q = I + sin(Ωt) G + (1 − cos Ωt) G² and
 //   A(t) = Ω G + Q A_lti Qᵀ,
 // dominated by the fast frame rotation ΩG (a rotor-like, harder case).
 #pragma once
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Dense>
 
 #include "floquet/periodic_matrix.hpp"
 
-namespace floquet::examples {
+namespace floquet::testing {
 
-inline constexpr double vehicle_period = 0.5;  // s (one paddle period)
+inline constexpr double synthetic_period = 0.5;  // s
 
 // The LTI system: damped, coupled body velocities; roll and pitch restoring; positions integrate
 // the velocities (small-angle kinematics).
-inline Eigen::MatrixXd vehicle_lti_matrix() {
+inline Eigen::MatrixXd synthetic_lti_matrix() {
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12);
   const double damping[6] = {-0.8, -1.2, -1.5, -3.0, -2.5, -1.8};
   for (int i = 0; i < 6; ++i)
@@ -46,7 +53,7 @@ inline Eigen::MatrixXd vehicle_lti_matrix() {
 }
 
 // A deterministic orthogonal R (QR of a fixed, well-mixed matrix).
-inline Eigen::MatrixXd vehicle_mixing_rotation() {
+inline Eigen::MatrixXd synthetic_mixing_rotation() {
   Eigen::MatrixXd M(12, 12);
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < 12; ++j)
@@ -55,36 +62,36 @@ inline Eigen::MatrixXd vehicle_mixing_rotation() {
   return qr.householderQ() * Eigen::MatrixXd::Identity(12, 12);
 }
 
-inline Eigen::MatrixXd vehicle_rotation_generator() {
+inline Eigen::MatrixXd synthetic_rotation_generator() {
   Eigen::MatrixXd block = Eigen::MatrixXd::Zero(12, 12);
   for (int k = 0; k < 3; ++k) {
     block(2 * k, 2 * k + 1) = 1.0;
     block(2 * k + 1, 2 * k) = -1.0;
   }
-  const Eigen::MatrixXd R = vehicle_mixing_rotation();
+  const Eigen::MatrixXd R = synthetic_mixing_rotation();
   return R * block * R.transpose();
 }
 
 // Q(t) = exp(Ω G t) in closed form.
-inline Eigen::MatrixXd vehicle_rotation(double t) {
-  const double omega = 2.0 * std::numbers::pi / vehicle_period;
-  const Eigen::MatrixXd G = vehicle_rotation_generator();
+inline Eigen::MatrixXd synthetic_rotation(double t) {
+  const double omega = 2.0 * std::numbers::pi / synthetic_period;
+  const Eigen::MatrixXd G = synthetic_rotation_generator();
   return Eigen::MatrixXd::Identity(12, 12) + std::sin(omega * t) * G +
          (1.0 - std::cos(omega * t)) * (G * G);
 }
 
 // A(t) = Ω G + Q A_lti Qᵀ as an exact harmonic series (orders 1 and 2), obtained from 8 samples
 // of the band-limited function (exact up to rounding).
-inline PeriodicMatrix rotating_vehicle_periodic_matrix() {
-  const double omega = 2.0 * std::numbers::pi / vehicle_period;
-  const Eigen::MatrixXd G = vehicle_rotation_generator();
-  const Eigen::MatrixXd A_lti = vehicle_lti_matrix();
+inline PeriodicMatrix rotating_synthetic_periodic_matrix() {
+  const double omega = 2.0 * std::numbers::pi / synthetic_period;
+  const Eigen::MatrixXd G = synthetic_rotation_generator();
+  const Eigen::MatrixXd A_lti = synthetic_lti_matrix();
   std::vector<Eigen::MatrixXd> samples;
   for (int j = 0; j < 8; ++j) {
-    const Eigen::MatrixXd Q = vehicle_rotation(vehicle_period * j / 8.0);
+    const Eigen::MatrixXd Q = synthetic_rotation(synthetic_period * j / 8.0);
     samples.push_back(omega * G + Q * A_lti * Q.transpose());
   }
-  const PeriodicMatrix fit = PeriodicMatrix::sampled(vehicle_period, samples);
+  const PeriodicMatrix fit = PeriodicMatrix::sampled(synthetic_period, samples);
   auto clean = [](Eigen::MatrixXd M) {
     for (Eigen::Index k = 0; k < M.size(); ++k)
       if (std::abs(M.data()[k]) < 1e-13) M.data()[k] = 0.0;
@@ -93,14 +100,14 @@ inline PeriodicMatrix rotating_vehicle_periodic_matrix() {
   std::vector<Harmonic> terms;
   for (const Harmonic& h : fit.harmonics())
     if (h.order <= 2) terms.push_back({h.order, clean(h.cos), clean(h.sin)});
-  return PeriodicMatrix::harmonic(vehicle_period, clean(fit.constant_term()), terms);
+  return PeriodicMatrix::harmonic(synthetic_period, clean(fit.constant_term()), terms);
 }
 
-inline constexpr double vehicle_shear_amplitude = 0.15;  // ε
+inline constexpr double synthetic_shear_amplitude = 0.15;  // ε
 
 // N = U S Vᵀ with U, V orthonormal column blocks of the mixing rotation, VᵀU = 0, so N² = 0.
-inline Eigen::MatrixXd vehicle_shear_generator() {
-  const Eigen::MatrixXd R = vehicle_mixing_rotation();
+inline Eigen::MatrixXd synthetic_shear_generator() {
+  const Eigen::MatrixXd R = synthetic_mixing_rotation();
   Eigen::MatrixXd S(3, 3);
   S << 1.0, 0.5, -0.3, 0.2, -1.0, 0.4, 0.7, 0.1, 0.8;
   return R.leftCols(3) * S * R.middleCols(3, 3).transpose();
@@ -108,7 +115,7 @@ inline Eigen::MatrixXd vehicle_shear_generator() {
 
 // The LTI input matrix: six generalized forces (surge, sway, heave, roll, pitch and yaw) acting on
 // the velocities through an inverse mass matrix of moderate coupling.
-inline Eigen::MatrixXd vehicle_lti_input_matrix() {
+inline Eigen::MatrixXd synthetic_lti_input_matrix() {
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(12, 6);
   const double inverse_mass[6] = {0.5, 0.4, 0.45, 2.0, 1.5, 1.2};
   for (int i = 0; i < 6; ++i)
@@ -119,22 +126,22 @@ inline Eigen::MatrixXd vehicle_lti_input_matrix() {
 }
 
 // B(t) = Q(t) B_lti = B_lti + ε sin(Ωt) N B_lti for the shear transformation.
-inline PeriodicMatrix vehicle_input_matrix() {
-  const Eigen::MatrixXd B = vehicle_lti_input_matrix();
-  return PeriodicMatrix::harmonic(
-      vehicle_period, B,
-      {{1, Eigen::MatrixXd::Zero(12, 6), vehicle_shear_amplitude * vehicle_shear_generator() * B}});
+inline PeriodicMatrix synthetic_input_matrix() {
+  const Eigen::MatrixXd B = synthetic_lti_input_matrix();
+  return PeriodicMatrix::harmonic(synthetic_period, B,
+                                  {{1, Eigen::MatrixXd::Zero(12, 6),
+                                    synthetic_shear_amplitude * synthetic_shear_generator() * B}});
 }
 
-inline PeriodicMatrix vehicle_periodic_matrix() {
-  const double omega = 2.0 * std::numbers::pi / vehicle_period;
-  const double eps = vehicle_shear_amplitude;
-  const Eigen::MatrixXd A = vehicle_lti_matrix();
-  const Eigen::MatrixXd N = vehicle_shear_generator();
+inline PeriodicMatrix synthetic_periodic_matrix() {
+  const double omega = 2.0 * std::numbers::pi / synthetic_period;
+  const double eps = synthetic_shear_amplitude;
+  const Eigen::MatrixXd A = synthetic_lti_matrix();
+  const Eigen::MatrixXd N = synthetic_shear_generator();
   const Eigen::MatrixXd NAN_ = N * A * N;
   std::vector<Harmonic> terms{{1, eps * omega * N, eps * (N * A - A * N)},
                               {2, 0.5 * eps * eps * NAN_, Eigen::MatrixXd::Zero(12, 12)}};
-  return PeriodicMatrix::harmonic(vehicle_period, A - 0.5 * eps * eps * NAN_, terms);
+  return PeriodicMatrix::harmonic(synthetic_period, A - 0.5 * eps * eps * NAN_, terms);
 }
 
-}  // namespace floquet::examples
+}  // namespace floquet::testing

@@ -1,4 +1,5 @@
-// Helpers shared by the periodic-layer tests.
+// Helpers shared by the periodic-layer and command-line tests (examples and test-data folders, the
+// bad-model corpus, exponent distances, temporary folders).
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,8 @@
-// Internal: a validating reader for YAML/JSON input files. Every failure throws InputError naming
-// the file, the key path (e.g. "A.harmonics[1].cos") and the line.
+// Internal (CMake target floquet_yaml, not installed, not part of the public API): a validating
+// reader for YAML/JSON input files, shared by the periodic layer's model files and the vehicle
+// layer's parameter file so that both report errors the same way. Every failure throws InputError
+// naming the file, the key path (e.g. "A.harmonics[1].cos") and the line. Uses floquet/errors.hpp
+// and floquet/matrix_market.hpp, so it is only for code that also links floquet::periodic.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

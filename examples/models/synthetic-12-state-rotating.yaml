@@ -1,5 +1,5 @@
 format: floquet-model/1
-name: "vehicle-12-state-rotating (rotating-frame Lyapunov transform; exponents = eig(A_lti))"
+name: "synthetic-12-state-rotating (rotating-frame Lyapunov transform; exponents = eig(A_lti))"
 period: 0.5
 states: ["u", "v", "w", "p", "q", "r", "X", "Y", "Z", "phi", "theta", "psi"]
 A:

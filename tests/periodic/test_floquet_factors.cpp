@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
@@ -53,6 +54,19 @@ double factorization_error(const PeriodicMatrix& A, const FloquetFactors& f) {
   return worst;
 }
 
+// How far G is from the factor at t rebuilt from the independent transition matrix,
+// F_ref(t) = Φ(t,0) F(0) e^{−Jt}: ‖G − F_ref(t)‖ / (‖Φ(t,0)‖ ‖F(0)‖ ‖e^{−Jt}‖). The denominator
+// is what the reference's own relative error in Φ is multiplied by on its way into F_ref, so the
+// ratio is comparable across models, including those whose exponents are far apart (there
+// ‖e^{−Jt}‖ ‖Φ(t,0)‖ ≫ ‖F(t)‖ and no integration of Φ resolves F_ref(t) to full relative accuracy).
+double deviation_from_reference_factor(const PeriodicMatrix& A, const FloquetFactors& f, double t,
+                                       const Eigen::MatrixXd& G) {
+  const Eigen::MatrixXd phi = reference_transition(A, t);
+  const Eigen::MatrixXd decay = linalg::expm(-f.J() * t);
+  const Eigen::MatrixXd reference = phi * f.F0() * decay;
+  return (G - reference).norm() / (phi.norm() * f.F0().norm() * decay.norm());
+}
+
 // Largest distance of an exponent of a from the nearest of b, imaginary parts modulo Ω,
 // relative to max(max|b|, 1/P).
 double exponent_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double P) {
@@ -67,10 +81,17 @@ void expect_valid_factors(const PeriodicMatrix& A, FactorPeriodicity expected) {
   EXPECT_EQ(f.periodicity(), expected);
   EXPECT_LT(factorization_error(A, f), 1e-10);
   EXPECT_LT(f.closure_residual(), 1e-10);
-  // F(P) = F(0) D and, for the non-periodic kinds, F(2P) = F(0).
+  const double P = A.period();
   const Eigen::MatrixXd D = f.signature().asDiagonal();
-  EXPECT_LT((f.F(A.period()) - f.F0() * D).norm() / f.F0().norm(), 1e-10);
-  EXPECT_LT((f.F(2.0 * A.period()) - f.F0()).norm() / f.F0().norm(), 1e-10);
+  for (int i = 0; i < 7; ++i) {
+    const double t = P * (0.0613 + 0.1379 * i);  // irregular points in [0, P), off the step grid
+    SCOPED_TRACE("t = " + std::to_string(t));
+    // F(t) itself against Φ(t,0) F(0) e^{−Jt}, Φ independent of the factors.
+    EXPECT_LT(deviation_from_reference_factor(A, f, t, f.F(t)), 1e-10);
+    // Periodicity F(t + P) = F(t) D: F(t) (one period earlier) against the factor rebuilt from an
+    // independent Φ(t + P, 0), i.e. D, J and F(0) against the true monodromy.
+    EXPECT_LT(deviation_from_reference_factor(A, f, t + P, f.F(t) * D), 1e-10);
+  }
   // The exponents of J are the Poincaré exponents.
   EXPECT_LT(exponent_gap(f.exponents(), poincare_exponents(A).exponents, A.period()), 1e-10);
   EXPECT_FALSE(f.used_logarithm_fallback());
@@ -106,8 +127,8 @@ TEST(FloquetFactors, ZhouHagiwaraNegativeMultipliersGiveRealAntiperiodicFactors)
   EXPECT_NEAR(mu[1].real(), -2.0, 1e-10);
   EXPECT_DOUBLE_EQ(mu[0].imag(), pi / P);
   EXPECT_EQ(f.signature(), Eigen::Vector2d(-1.0, -1.0));
-  // F(P) = −F(0).
-  EXPECT_LT((f.F(P) + f.F0()).norm() / f.F0().norm(), 1e-10);
+  // F(P) = −F(0), with F(P) rebuilt from the independent Φ(P, 0): M F(0) = −F(0) e^{JP}.
+  EXPECT_LT(deviation_from_reference_factor(A, f, P, -f.F0()), 1e-10);
 }
 
 TEST(FloquetFactors, EqualNegativeMultipliersPairIntoAPeriodicBlock) {
@@ -180,7 +201,10 @@ TEST(FloquetFactors, GridHasTheRequestedPoints) {
   EXPECT_EQ(f.steps() % 10, 0);
   for (int k = 0; k < 10; ++k) {
     EXPECT_NEAR(f.grid_times()[k], m.period * k / 10.0, 1e-14);
-    EXPECT_LT((f.grid_values()[k] - f.F(f.grid_times()[k])).norm(), 1e-14);
+    // The stored F(t_k) against Φ(t_k, 0) F(0) e^{−J t_k} from an independent integration (k = 0
+    // is F(0) itself).
+    EXPECT_LT(deviation_from_reference_factor(m.A, f, f.grid_times()[k], f.grid_values()[k]), 1e-10)
+        << "k = " << k;
   }
 }
 

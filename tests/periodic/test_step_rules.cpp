@@ -109,16 +109,66 @@ TEST(StepRules, MagnusRulesKeepHamiltonianMultipliersReciprocal) {
   }
 }
 
-TEST(StepRules, LiouvilleHoldsForEveryRule) {
+// Liouville: Σ Re ω_i = (1/P)∫₀ᴾ tr A dt. For the exponential rules (midpoint, magnus4, magnus6)
+// a step factor is exp(Ω) with tr Ω = h Σ_i b_i tr A(t + c_i h) (the commutator terms are
+// traceless), so their computed Σ Re ω is exactly their Gauss quadrature of the trace: on a model
+// with constant trace the identity holds to rounding whatever the rule's accuracy, and on a
+// trigonometric-polynomial trace too once the step count exceeds its highest order (uniform steps
+// alias nothing below it). This model's trace varies as c (e^{t/P} − (e − 1)) on [0, P): smooth
+// within the period but not periodic-smooth (it jumps at t = 0, a step boundary for every step
+// count), so the composite Gauss rule has an error C h^p with p the rule's order, and the Liouville
+// defect must shrink at that order towards the exact mean trace −0.1.
+PeriodicMatrix varying_trace_model() {
+  const double P = pi, c = 0.5;
+  return PeriodicMatrix::callable(P, 2, 2, [=](double t) {
+    Eigen::MatrixXd A(2, 2);
+    A << c * (std::exp(t / P) - (std::exp(1.0) - 1.0)), 1.0, -(2.0 - std::cos(2.0 * t)), -0.1;
+    return A;
+  });
+}
+
+TEST(StepRules, LiouvilleDefectOfTheExponentialRulesConvergesAtTheirOrder) {
+  const PeriodicMatrix A = varying_trace_model();
+  const double exact_mean_trace = -0.1;
+  EXPECT_NEAR(A.mean_trace(), exact_mean_trace, 1e-14);  // the callable's quadrature mean
+  const std::vector<OrderCase> cases{{StepRule::midpoint, {64, 128, 256}},
+                                     {StepRule::magnus4, {8, 16, 32}},
+                                     {StepRule::magnus6, {4, 8, 16}}};
+  for (const OrderCase& c : cases) {
+    SCOPED_TRACE(to_string(c.rule));
+    std::vector<double> defects;
+    for (int m : c.steps) {
+      ExponentOptions options;
+      options.rule = c.rule;
+      options.steps = m;
+      const ExponentResult r = poincare_exponents(A, options);
+      EXPECT_NEAR(r.mean_trace, exact_mean_trace, 1e-14);
+      defects.push_back(std::abs(r.sum_exponents - exact_mean_trace));
+    }
+    for (std::size_t k = 1; k < defects.size(); ++k)
+      EXPECT_NEAR(std::log2(defects[k - 1] / defects[k]), nominal_order(c.rule), 0.3)
+          << defects[k - 1] << " -> " << defects[k];
+  }
+}
+
+TEST(StepRules, LiouvilleHoldsForTheNonExponentialRules) {
+  // pim, pim-richardson and npass do not produce exponentials, so their determinant is not a
+  // quadrature of the trace: Σ Re ω − mean trace measures their accuracy. Damped Mathieu with a
+  // trace that varies in time (pim needs a harmonic A): A(1,1) = 0.3 cos 2t, mean trace −0.1.
   const Model m = load_model(examples_dir() / "damped-mathieu.yaml");
-  for (StepRule rule : all_step_rules()) {
+  Eigen::MatrixXd C = m.A.harmonics()[0].cos;
+  C(0, 0) += 0.3;
+  const auto A =
+      PeriodicMatrix::harmonic(m.period, m.A.constant_term(), {{1, C, m.A.harmonics()[0].sin}});
+  ASSERT_NEAR(A.mean_trace(), -0.1, 1e-15);
+  for (StepRule rule : {StepRule::pim, StepRule::pim_richardson, StepRule::npass}) {
     SCOPED_TRACE(to_string(rule));
     ExponentOptions options;
     options.rule = rule;
     options.steps = 512;
-    const ExponentResult r = poincare_exponents(m.A, options);
+    const ExponentResult r = poincare_exponents(A, options);
     const double allowed = std::max(1e-12, 4.0 * r.absolute_error_estimate);
-    EXPECT_NEAR(r.sum_exponents, r.mean_trace, allowed);
+    EXPECT_NEAR(r.sum_exponents, -0.1, allowed);
   }
 }
 

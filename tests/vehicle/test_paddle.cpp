@@ -126,15 +126,34 @@ TEST(AquaPaddle, FlexibleTipBendsLittleAndRigidLimitIsClose) {
 }
 
 TEST(AquaPaddle, ThrustLawsFollowTheThesis) {
+  // One case worked by hand from the thesis's equations with the default paddle (l = 0.20 m,
+  // w1 = 0.04 m, w2 = 0.07 m, K1 = 0.1963, K2 = −0.1554 N), ρ = 1000 kg/m³, A = 0.4 rad, P = 0.5 s:
+  //   (2.20) v_in = 4 l (w1 + 2 w2) / (3 P (w1 + w2)) = 0.144 / 0.165      = 0.872727… m/s
+  //   (2.19) A_f  = ((w1 + w2) / 2) (l / 2) A          = 0.055 · 0.1 · 0.4  = 0.0022 m²
+  //          ρ A_f v_in                                 = 2.2 · 0.144/0.165  = 1.92 kg/s
+  //   (2.21) T    = K1 · 1.92 + K2                      = 0.376896 − 0.1554  = 0.221496 N
+  //   (2.22) T    = K1 ρ l² (w1 + 2 w2) A / (3 P) + K2  = 0.1963 · 1.92 + K2 (the same)
+  //   (2.29, corrected) at u = 0.3 m/s: T = K1 ρ A_f (v_in − u) + K2
+  //               = 0.1963 · 2.2 · (0.872727… − 0.3) − 0.1554 = 0.1963 · 1.26 − 0.1554 = 0.091938 N
   const aqua::PaddleParameters p;
-  // (2.20) at P = 0.5 s is 0.873 m/s; (2.22) and (2.21) agree; (2.29) reduces thrust with speed.
-  EXPECT_NEAR(aqua::law_inflow_velocity(p, 0.5), 0.8727, 1e-4);
-  const double A = 0.4, P = 0.5;
-  EXPECT_NEAR(aqua::thrust_law(p, 1000, A, P), p.K1 * aqua::mass_flow_rate(p, 1000, A, P) + p.K2,
-              1e-14);
-  EXPECT_NEAR(aqua::thrust_law(p, 1000, A, P), 0.1963 * 0.0024 * 1000 * A / P - 0.1554, 1e-12);
-  EXPECT_NEAR(aqua::thrust_law_at_speed(p, 1000, A, P, 0.3),
-              aqua::thrust_law(p, 1000, A, P) - 0.1963 * 1000 * 0.2 * 0.11 / 4 * A * 0.3, 1e-12);
+  const double rho = 1000.0, A = 0.4, P = 0.5;
+  EXPECT_NEAR(aqua::law_inflow_velocity(p, P), 0.144 / 0.165, 1e-15);
+  EXPECT_NEAR(aqua::inlet_area(p, A), 0.0022, 1e-17);
+  EXPECT_NEAR(aqua::mass_flow_rate(p, rho, A, P), 1.92, 1e-13);
+  EXPECT_NEAR(aqua::thrust_law(p, rho, A, P), 0.221496, 1e-13);
+  EXPECT_NEAR(aqua::thrust_law_at_speed(p, rho, A, P, 0.3), 0.091938, 1e-13);
+  // Properties of the laws, independent of the numbers: (2.22) depends on A/P only; (2.29) is
+  // (2.22) at u = 0, falls linearly with u and leaves only K2 when the vehicle moves at v_in.
+  EXPECT_NEAR(aqua::thrust_law(p, rho, 2 * A, 2 * P), aqua::thrust_law(p, rho, A, P), 1e-13);
+  EXPECT_NEAR(aqua::thrust_law_at_speed(p, rho, A, P, 0.0), aqua::thrust_law(p, rho, A, P), 1e-15);
+  EXPECT_NEAR(aqua::thrust_law_at_speed(p, rho, A, P, aqua::law_inflow_velocity(p, P)), p.K2,
+              1e-15);
+  const double slope =
+      aqua::thrust_law_at_speed(p, rho, A, P, 0.2) - aqua::thrust_law_at_speed(p, rho, A, P, 0.1);
+  EXPECT_NEAR(
+      aqua::thrust_law_at_speed(p, rho, A, P, 0.5) - aqua::thrust_law_at_speed(p, rho, A, P, 0.4),
+      slope, 1e-14);
+  EXPECT_LT(slope, 0.0);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "floquet/errors.hpp"
-#include "yaml_reader.hpp"
+#include "floquet/internal/yaml_reader.hpp"
 
 namespace aqua {
 

@@ -1,6 +1,6 @@
 # Aqua six-paddle vehicle: body + paddle model parameters (thesis ch. 2), SI units and radians.
 # Fossen's sign convention: hydrodynamic derivatives are negative. Every value carries its
-# source; "derived" values follow docs/aqua-model.md (from ../shared/design/aqua-model.md),
+# source; "derived" values follow docs/aqua-model.md (with its errata),
 # "calibrated" values were fitted here and are explained in docs/aqua-model.md section 4.
 # The compiled-in defaults (aqua::default_parameters) are identical; a test checks it.
 format: aqua-vehicle/1

@@ -1,4 +1,5 @@
 #include "floquet/exponents.hpp"
+#include "floquet/spectrum.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,37 +17,18 @@
 namespace {
 
 using namespace floquet;
+using floquet::pi;
 using floquet::testing::examples_dir;
-constexpr double pi = std::numbers::pi;
-
-// ln Θ / P for an exact exponent λ: the same λ with its imaginary part wrapped into (−π/P, π/P].
-std::complex<double> principal(std::complex<double> lambda, double P) {
-  const double w = 2.0 * pi / P;
-  double im = std::remainder(lambda.imag(), w);
-  if (im <= -pi / P) im += w;
-  return {lambda.real(), im};
-}
 
 // Largest distance between computed and exact exponents, relative to max(max|ω|, 1/P), pairing
-// each exact exponent with the nearest unused computed one.
+// each exact exponent with the nearest unused computed one (imaginary parts modulo Ω).
 double relative_exponent_error(const Eigen::VectorXcd& computed, const Eigen::VectorXcd& exact,
                                double P) {
   EXPECT_EQ(computed.size(), exact.size());
-  std::vector<bool> used(computed.size(), false);
-  double scale = 1.0 / P, worst = 0.0;
+  double scale = 1.0 / P;
   for (Eigen::Index i = 0; i < exact.size(); ++i)
     scale = std::max(scale, std::abs(exact[i]));
-  for (Eigen::Index i = 0; i < exact.size(); ++i) {
-    const std::complex<double> target = principal(exact[i], P);
-    double best = INFINITY;
-    Eigen::Index best_j = -1;
-    for (Eigen::Index j = 0; j < computed.size(); ++j)
-      if (!used[j] && std::abs(computed[j] - target) < best)
-        best = std::abs(computed[j] - target), best_j = j;
-    if (best_j >= 0) used[best_j] = true;
-    worst = std::max(worst, best);
-  }
-  return worst / scale;
+  return largest_pairing_distance(computed, exact, 2.0 * pi / P) / scale;
 }
 
 Eigen::MatrixXd matrix(std::initializer_list<std::initializer_list<double>> rows) {

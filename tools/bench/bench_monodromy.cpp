@@ -26,6 +26,7 @@
 #include "floquet/linalg/eigen.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/monodromy.hpp"
+#include "floquet/spectrum.hpp"
 #include "synthetic_lyapunov_models.hpp"
 
 namespace {
@@ -51,24 +52,10 @@ double median_seconds(F&& run, double budget = 0.3, int max_repeats = 200) {
 
 // max_i |computed_i − exact_i| / max(max|exact|, 1/P), pairing nearest (imaginary parts mod Ω).
 double relative_error(const Eigen::VectorXcd& computed, const Eigen::VectorXcd& exact, double P) {
-  const double w = 2.0 * floquet::pi / P;
-  double scale = 1.0 / P, worst = 0.0;
+  double scale = 1.0 / P;
   for (Eigen::Index i = 0; i < exact.size(); ++i)
     scale = std::max(scale, std::abs(exact[i]));
-  std::vector<bool> used(computed.size(), false);
-  for (Eigen::Index i = 0; i < exact.size(); ++i) {
-    double best = INFINITY;
-    Eigen::Index best_j = -1;
-    for (Eigen::Index j = 0; j < computed.size(); ++j) {
-      if (used[j]) continue;
-      const double d = std::hypot(computed[j].real() - exact[i].real(),
-                                  std::remainder(computed[j].imag() - exact[i].imag(), w));
-      if (d < best) best = d, best_j = j;
-    }
-    if (best_j >= 0) used[best_j] = true;
-    worst = std::max(worst, best);
-  }
-  return worst / scale;
+  return floquet::largest_pairing_distance(computed, exact, 2.0 * floquet::pi / P) / scale;
 }
 
 Eigen::VectorXcd spectrum_at(const PeriodicMatrix& A, StepRule rule, int steps) {

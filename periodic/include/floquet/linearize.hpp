@@ -1,6 +1,7 @@
 // Linearization of a nonlinear periodic system x' = f(x, u, t), f(·, ·, t + P) = f(·, ·, t), about
 // its periodic steady state x*(t) under nominal inputs u*(t): the linear time-periodic model
-// δx' = A(t) δx + B(t) δu as harmonic series (methods.md §6).
+// δx' = A(t) δx + B(t) δu as harmonic series (central differences along the orbit, a harmonic fit,
+// an aliasing check).
 #pragma once
 
 #include <functional>
@@ -60,7 +61,7 @@ Eigen::VectorXd integrate_state(const NonlinearSystem& system, const Eigen::Vect
                                 double t1, const SteadyStateOptions& options = {});
 
 enum class JacobianMethod {
-  central,  // central differences with a small per-state step (methods.md §6.2); the default
+  central,               // central differences with a small per-state step; the default
   averaged_perturbation  // the thesis's averaged-perturbation procedure (eqs. 2.35–2.36): a
                          // finite one-sided perturbation of perturbation_fraction times the
                          // state's mean magnitude on the orbit (at least perturbation_floor), the

@@ -1,4 +1,4 @@
-// Model files in the `floquet-model/1` format (shared/design/model-format.md):
+// Model files in the `floquet-model/1` format (docs/model-format.md):
 // x' = A(t) x + B(t) u, y = C(t) x, A(t + P) = A(t); YAML or JSON.
 #pragma once
 

@@ -13,9 +13,6 @@
 
 #include <Eigen/Dense>
 
-#include "floquet/constants.hpp"
-#include "floquet/spectrum.hpp"
-
 namespace floquet::testing {
 
 inline std::filesystem::path examples_dir() {
@@ -53,12 +50,13 @@ inline std::vector<BadModelCase> bad_model_cases() {
 // imaginary parts compared modulo Ω = 2π/P (exponents are defined only modulo iΩ).
 inline double largest_exponent_distance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b,
                                         double P) {
-  const double omega = 2.0 * floquet::pi / P;
+  const double omega = 2.0 * std::numbers::pi / P;
   double worst = 0.0;
   for (Eigen::Index i = 0; i < a.size(); ++i) {
     double best = INFINITY;
     for (Eigen::Index j = 0; j < b.size(); ++j)
-      best = std::min(best, floquet::exponent_distance(a[i], b[j], omega));
+      best = std::min(best, std::hypot(a[i].real() - b[j].real(),
+                                       std::remainder(a[i].imag() - b[j].imag(), omega)));
     worst = std::max(worst, best);
   }
   return worst;

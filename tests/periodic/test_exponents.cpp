@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/linalg/eigen.hpp"
 #include "floquet/model_file.hpp"

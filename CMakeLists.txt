@@ -40,6 +40,9 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
+# Distributed stability charts (mpirun -np K floquet chart …) when OpenMPI is installed.
+find_package(MPI COMPONENTS C QUIET)
+option(FLOQUET_WITH_MPI "Build MPI support into 'floquet chart'" ${MPI_C_FOUND})
 
 add_subdirectory(lib)
 add_subdirectory(periodic)

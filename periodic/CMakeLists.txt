@@ -13,6 +13,7 @@ add_library(floquet_periodic
   src/format.cpp
   src/spectrum.cpp
   src/harmonic_fit.cpp
+  src/chart.cpp
   src/periodic_matrix.cpp
   src/model_file.cpp
   src/matrix_market.cpp

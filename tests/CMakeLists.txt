@@ -56,7 +56,8 @@ add_executable(test_periodic
   periodic/test_linearize.cpp
   periodic/test_nonlinear_model_file.cpp
   periodic/test_status.cpp
-  periodic/test_spectrum.cpp)
+  periodic/test_spectrum.cpp
+  periodic/test_chart.cpp)
 target_include_directories(test_periodic PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_periodic PRIVATE
@@ -100,6 +101,21 @@ target_compile_definitions(test_aqua_cli PRIVATE
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_aqua_cli aqua)
 floquet_add_gtests(test_aqua_cli cli)
+
+# floquet chart through the program (and mpirun when OpenMPI is installed).
+add_executable(test_chart_cli tools/test_chart_cli.cpp)
+target_include_directories(test_chart_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(test_chart_cli PRIVATE GTest::gtest_main floquet_warnings)
+if(NOT MPIEXEC_EXECUTABLE)
+  set(MPIEXEC_EXECUTABLE "")
+endif()
+target_compile_definitions(test_chart_cli PRIVATE
+  FLOQUET_CLI="$<TARGET_FILE:floquet>"
+  FLOQUET_MPIRUN="$<$<BOOL:${FLOQUET_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>"
+  FLOQUET_CHECK_MATHIEU="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mathieu_chart.py"
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models")
+add_dependencies(test_chart_cli floquet)
+floquet_add_gtests(test_chart_cli cli)
 
 # After every gtest_discover_tests() call, so that ctest reads it after the discovered tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${FLOQUET_SLOW_LABELS_FILE})

@@ -102,7 +102,8 @@ StepDoubling automatic_step_doubling(const PeriodicMatrix& A, const ExponentOpti
   const double P = A.period(), modulus = A.angular_frequency() * P;
   const int order = nominal_order(options.stepping.rule);
   const double gain = rule_gain(options.stepping.rule);
-  int m = std::min(initial_steps(A), std::max(1, options.max_steps / 2));
+  const int first = options.initial_steps > 0 ? options.initial_steps : initial_steps(A);
+  int m = std::min(first, std::max(1, options.max_steps / 2));
   Spectrum coarse = spectrum(A, m, options);
   double previous_d = -1.0;
   StepDoubling out;
@@ -195,6 +196,7 @@ bool ExponentOptions::is_valid(std::string* why) const {
       .require(tolerance > 0.0 && std::isfinite(tolerance), "tolerance",
                "must be a finite number > 0")
       .require(max_steps >= 1, "max_steps", "must be ≥ 1")
+      .require(initial_steps >= 0, "initial_steps", "must be ≥ 0 (0: automatic)")
       .require(group_condition_limit >= 1.0, "group_condition_limit", "must be ≥ 1")
       .require(marginal_tolerance >= 0.0, "marginal_tolerance", "must be ≥ 0")
       .ok();

@@ -26,4 +26,8 @@ Action add_place_command(CLI::App& app);
 //  [--jacobian central|averaged-perturbation] [--report FILE.json]`
 Action add_linearize_command(CLI::App& app);
 
+// `floquet chart MODEL --vary NAME=START:STOP:COUNT [--vary …] [--set NAME=VALUE] [--tol T]
+//  [--threads N] --out CHART.csv [--plot CHART.png]` (under mpirun: split across the ranks)
+Action add_chart_command(CLI::App& app);
+
 }  // namespace floquet::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                       {{"exponents", add_exponents_command(app)},
                        {"factors", add_factors_command(app)},
                        {"place", add_place_command(app)},
-                       {"linearize", add_linearize_command(app)}},
+                       {"linearize", add_linearize_command(app)},
+                       {"chart", add_chart_command(app)}},
                       "floquet");
 }

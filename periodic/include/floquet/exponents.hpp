@@ -28,6 +28,10 @@ struct ExponentOptions {
   SteppingOptions stepping{StepRule::magnus6, 0, 0, {}};
   double tolerance = 1e-10;  // relative, see ExponentResult::error_estimate
   int max_steps = 1 << 16;
+  // Automatic mode only: the first step count of the doubling; 0 chooses it from a norm bound
+  // and the highest harmonic. A warm start from a neighbouring problem (a chart's previous point)
+  // saves the doublings that neighbour already needed.
+  int initial_steps = 0;
   // Consecutive step factors are multiplied together while the condition number of the group is
   // provably below this; 1 keeps every factor separate.
   double group_condition_limit = 1e3;

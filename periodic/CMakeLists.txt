@@ -15,6 +15,9 @@ add_library(floquet_periodic
   src/harmonic_fit.cpp
   src/periodic_matrix.cpp
   src/model_file.cpp
+  src/model_reader.cpp
+  src/model_expressions.cpp
+  src/parametric_model.cpp
   src/matrix_market.cpp
   src/atomic_file.cpp
   src/step_rules.cpp

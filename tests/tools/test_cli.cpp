@@ -339,3 +339,81 @@ TEST(Cli, HelpExitsZero) {
 }
 
 }  // namespace
+
+namespace {
+
+// A --json output without its "model" line (the only line naming the file's model).
+std::string without_model_name(const std::string& json) {
+  return std::regex_replace(json, std::regex("\"model\": \"[^\"]*\""), "\"model\": \"\"");
+}
+
+}  // namespace
+
+TEST(Cli, SetGivesTheOutputOfTheEquivalentPlainFile) {
+  const std::string chart = (examples_dir() / "mathieu-chart.yaml").string();
+  // mathieu-stable.yaml is the Mathieu equation at (a, q) = (2.5, 0.5) written out by hand.
+  const CliRun set =
+      floquet_cli({"exponents", chart, "--set", "a=2.5", "--set", "q=0.5", "--json"});
+  const CliRun plain =
+      floquet_cli({"exponents", (examples_dir() / "mathieu-stable.yaml").string(), "--json"});
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(without_model_name(set.out), without_model_name(plain.out));
+  const CliRun defaults = floquet_cli({"exponents", chart, "--json"});
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  EXPECT_NE(defaults.out, set.out);
+  // The defaults (a, q) = (1, 0.2) written out by hand.
+  TemporaryFolder folder;
+  const std::filesystem::path by_hand = folder.path() / "mathieu-1-0.2.yaml";
+  std::ofstream(by_hand) << "format: floquet-model/1\nname: mathieu-chart\nomega: 2\n"
+                            "A:\n  constant: [[0, 1], [-1, 0]]\n  harmonics:\n"
+                            "    - order: 1\n      cos: [[0, 0], [0.4, 0]]\n";
+  const CliRun hand = floquet_cli({"exponents", by_hand.string(), "--json"});
+  ASSERT_EQ(hand.exit_code, 0) << hand.err;
+  EXPECT_EQ(defaults.out, hand.out);
+}
+
+TEST(Cli, FactorsAndPlaceAcceptSet) {
+  TemporaryFolder folder;
+  const std::string chart = (examples_dir() / "mathieu-chart.yaml").string();
+  const std::string out = (folder.path() / "f.json").string();
+  const CliRun factors = floquet_cli({"factors", chart, "--set", "q=0.1", "--out", out});
+  EXPECT_EQ(factors.exit_code, 0) << factors.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  // place reads the model (with --set) before it looks for B.
+  const CliRun place = floquet_cli({"place", chart, "--set", "q=0.1", "--exponents", "-1", "--out",
+                                    (folder.path() / "g.csv").string()});
+  EXPECT_EQ(place.exit_code, 2);
+  EXPECT_NE(place.err.find("no B matrix"), std::string::npos) << place.err;
+}
+
+TEST(Cli, EverySetErrorExitsTwoWithOneLine) {
+  const std::string chart = (examples_dir() / "mathieu-chart.yaml").string();
+  const std::string plain = (examples_dir() / "damped-mathieu.yaml").string();
+  struct Case {
+    std::string command, model, setting, words;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"exponents", plain, "a=1", "the model has no parameters"},
+           {"exponents", chart, "x=1", "unknown parameter 'x' (known: a, q)"},
+           {"exponents", chart, "q", "expected NAME=VALUE, got 'q'"},
+           {"exponents", chart, "=1", "expected NAME=VALUE"},
+           {"exponents", chart, "q=abc", "is not a number"},
+           {"exponents", chart, "q=inf", "must be finite"},
+           {"exponents", chart, "q=nan", "must be finite"},
+           {"factors", plain, "a=1", "the model has no parameters"},
+           {"factors", chart, "x=1", "unknown parameter"},
+           {"place", chart, "q=1e999", "is not a number"},
+       }) {
+    SCOPED_TRACE(c.command + " --set " + c.setting);
+    std::vector<std::string> args{c.command, c.model, "--set", c.setting};
+    if (c.command == "factors") args.insert(args.end(), {"--out", "/tmp/never-written.json"});
+    if (c.command == "place")
+      args.insert(args.end(), {"--exponents", "-1", "--out", "/tmp/never-written.csv"});
+    const CliRun r = floquet_cli(args);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("floquet: error: " + c.model + ": --set: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+  }
+}

@@ -12,7 +12,8 @@ namespace floquet::cli {
 
 // Action: see run_commands.hpp.
 
-// `floquet exponents MODEL [--steps N] [--tol T] [--method M] [--max-steps N] [--json]`
+// `floquet exponents MODEL [--steps N] [--tol T] [--method M] [--max-steps N] [--json]
+//  [--set NAME=VALUE ...]` (factors and place take --set too)
 Action add_exponents_command(CLI::App& app);
 
 // `floquet factors MODEL --out FILE.json [--grid N] [--harmonics K] [--steps N] [--tol T] [--method

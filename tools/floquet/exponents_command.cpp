@@ -3,18 +3,21 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
+#include "model_settings.hpp"
 
 namespace floquet::cli {
 namespace {
 
 struct ExponentsArguments {
   std::string model;
+  std::vector<std::string> settings;  // --set NAME=VALUE
   int steps = 0;
   double tolerance = 1e-10;
   int max_steps = 1 << 16;
@@ -120,9 +123,10 @@ Action add_exponents_command(CLI::App& app) {
                   "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
                   "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
+  add_set_option(*sub, args->settings);
 
   return [args]() {
-    const Model model = load_model(args->model);
+    const Model model = load_model_with_settings(args->model, args->settings);
     ExponentOptions options;
     options.stepping.rule = parse_step_rule(args->method);
     options.stepping.steps = args->steps;

@@ -1,18 +1,21 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/floquet_factors.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
+#include "model_settings.hpp"
 
 namespace floquet::cli {
 namespace {
 
 struct FactorsArguments {
   std::string model;
+  std::vector<std::string> settings;  // --set NAME=VALUE
   std::string out;
   int grid = 64;
   int harmonics = 8;
@@ -90,8 +93,9 @@ Action add_factors_command(CLI::App& app) {
   sub->add_option("--tol", args->tolerance, "relative tolerance of the automatic step count")
       ->check(CLI::PositiveNumber);
   sub->add_option("--method", args->method, "step rule (as for 'floquet exponents')");
+  add_set_option(*sub, args->settings);
   return [args]() {
-    const Model model = load_model(args->model);
+    const Model model = load_model_with_settings(args->model, args->settings);
     FloquetFactorOptions options;
     options.rule = parse_step_rule(args->method);
     options.grid = args->grid;

@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
@@ -15,12 +16,14 @@
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
 #include "json_values.hpp"
+#include "model_settings.hpp"
 
 namespace floquet::cli {
 namespace {
 
 struct PlaceArguments {
   std::string model;
+  std::vector<std::string> settings;  // --set NAME=VALUE
   std::string exponents;
   std::string modes;
   std::string out;
@@ -162,8 +165,9 @@ Action add_place_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--harmonics", args->harmonics, "highest order of the K_x(t) harmonic fit")
       ->check(CLI::NonNegativeNumber);
+  add_set_option(*sub, args->settings);
   return [args]() {
-    const Model model = load_model(args->model);
+    const Model model = load_model_with_settings(args->model, args->settings);
     if (!model.B)
       throw InputError(args->model, "B", "the model has no B matrix: placement needs inputs");
     PlacementRequest request;

@@ -29,12 +29,16 @@ class YamlReader {
  public:
   YamlReader(std::string file, std::filesystem::path base)
       : file_(std::move(file)), base_(std::move(base)) {}
+  virtual ~YamlReader() = default;
+
+  // The 1-based line of a node, 0 when unknown.
+  static int line_of(const YAML::Node& at) {
+    return at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
+  }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
                          const std::string& why) const {
-    int line = 0;
-    if (at.IsDefined() && at.Mark().line >= 0) line = at.Mark().line + 1;
-    throw InputError(file_, field, why, line);
+    throw InputError(file_, field, why, line_of(at));
   }
 
   // Checks that `node` is a mapping whose keys are unique and all allowed.
@@ -149,8 +153,16 @@ class YamlReader {
     for (std::size_t i = 0; i < rows; ++i)
       for (std::size_t j = 0; j < cols; ++j)
         M(i, j) =
-            number(node[i][j], field + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+            entry(node[i][j], field + "[" + std::to_string(i) + "][" + std::to_string(j) + "]",
+                  static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
     return M;
+  }
+
+  // One entry (row, col) of a nested-list matrix: a number. A derived reader may accept more (the
+  // model reader's expressions of parameters).
+  virtual double entry(const YAML::Node& node, const std::string& field, Eigen::Index /*row*/,
+                       Eigen::Index /*col*/) const {
+    return number(node, field);
   }
 
   void require_shape(const YAML::Node& at, const std::string& field, const Eigen::MatrixXd& m,

@@ -1,0 +1,86 @@
+#include "model_expressions.hpp"
+
+#include <cmath>
+
+#include "floquet/constants.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+
+namespace floquet::detail {
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names)
+    out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+}  // namespace
+
+void ModelExpressions::set_parameters(std::vector<std::string> names,
+                                      std::vector<double> defaults) {
+  names_ = std::move(names);
+  defaults_ = std::move(defaults);
+  variables_ = std::make_unique<double[]>(names_.size());
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    variables_[k] = defaults_[k];
+}
+
+double ModelExpressions::add(const EntryPlace& place, const std::string& field, int line,
+                             const std::string& expression) {
+  if (expression.find_first_not_of(" \t") == std::string::npos)
+    throw InputError(source_, field, "empty expression", line);
+  Entry e{place, field, expression, line, std::make_unique<mu::Parser>()};
+  double value = 0.0;
+  try {
+    for (std::size_t k = 0; k < names_.size(); ++k)
+      e.parser->DefineVar(names_[k], &variables_[k]);
+    e.parser->DefineConst("pi", floquet::pi);
+    e.parser->SetExpr(expression);
+    for (std::size_t k = 0; k < names_.size(); ++k)
+      variables_[k] = defaults_[k];
+    value = e.parser->Eval();
+    if (e.parser->GetNumResults() != 1)
+      throw InputError(source_, field, "in \"" + expression + "\": expected one value", line);
+  } catch (const mu::Parser::exception_type& error) {
+    const std::string why =
+        error.GetCode() == mu::ecUNASSIGNABLE_TOKEN
+            ? "unknown name '" + error.GetToken() + "' (parameters: " + joined(names_) + "; and pi)"
+            : error.GetMsg();
+    throw InputError(source_, field, "in \"" + expression + "\": " + why, line);
+  }
+  if (!std::isfinite(value))
+    throw InputError(
+        source_, field,
+        "\"" + expression + "\" is not finite at the defaults (" + values_text(defaults_) + ")",
+        line);
+  entries_.push_back(std::move(e));
+  return value;
+}
+
+std::vector<double> ModelExpressions::evaluate(const std::vector<double>& values) const {
+  std::vector<double> out(entries_.size());
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t k = 0; k < names_.size(); ++k)
+      variables_[k] = values[k];
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      out[k] = entries_[k].parser->Eval();
+  }
+  for (std::size_t k = 0; k < entries_.size(); ++k)
+    if (!std::isfinite(out[k]))
+      throw InputError(source_, entries_[k].field,
+                       "\"" + entries_[k].expression + "\" is not finite at " + values_text(values),
+                       entries_[k].line);
+  return out;
+}
+
+std::string ModelExpressions::values_text(const std::vector<double>& values) const {
+  std::string out;
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    out += (k ? ", " : "") + names_[k] + " = " + format_number(values[k]);
+  return out;
+}
+
+}  // namespace floquet::detail

@@ -1,0 +1,20 @@
+// Private to periodic/: the floquet-model/1 reader. It validates a parsed document key by key;
+// `parameters` go to a ModelExpressions, where every string matrix entry is compiled (the model
+// returned holds the entries' values at the defaults).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+#include "floquet/model_file.hpp"
+#include "model_expressions.hpp"
+
+namespace floquet::detail {
+
+// Throws InputError naming the file, the key path and the line for every problem.
+Model read_model(const YAML::Node& root, const std::string& source,
+                 const std::filesystem::path& base_folder, ModelExpressions& expressions);
+
+}  // namespace floquet::detail

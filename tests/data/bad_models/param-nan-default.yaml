@@ -1,0 +1,5 @@
+format: floquet-model/1
+omega: 2
+parameters: {a: 1.0, q: .nan}
+A:
+  constant: [[0, 1], ["-a", 0]]

@@ -1,0 +1,5 @@
+format: floquet-model/1
+omega: 2
+parameters: {a: 1.0, q: 0.2}
+A:
+  constant: [[0, 1], ["-b", 0]]

@@ -7,7 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev liblapacke-dev libopenblas-dev libslicot-dev gfortran
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
-  libboost-dev libmuparser-dev python3-scipy
+  libboost-dev libmuparser-dev python3-scipy python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

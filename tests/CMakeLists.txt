@@ -101,5 +101,16 @@ target_compile_definitions(test_aqua_cli PRIVATE
 add_dependencies(test_aqua_cli aqua)
 floquet_add_gtests(test_aqua_cli cli)
 
+# The Python scripts (Debian's /usr/bin/python3 with python3-matplotlib and python3-scipy): the
+# plot scripts of tools/plot/ on synthetic charts and bad input, and the self-test of the scipy
+# cross-check of Mathieu charts (tests/tools/check_mathieu_chart.py). Both take a few seconds.
+add_test(NAME PlotScripts.SyntheticChartsAndBadInput
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_scripts.py ${FLOQUET_PLOT_DIR})
+add_test(NAME CheckMathieuChart.SelfTest
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mathieu_chart.py --self-test)
+set_tests_properties(PlotScripts.SyntheticChartsAndBadInput CheckMathieuChart.SelfTest
+  PROPERTIES LABELS "cli;slow" TIMEOUT 300)
+floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
+
 # After every gtest_discover_tests() call, so that ctest reads it after the discovered tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${FLOQUET_SLOW_LABELS_FILE})

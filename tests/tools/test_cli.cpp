@@ -332,6 +332,53 @@ TEST(Cli, LinearizeBadInputExitsNonZeroAndLeavesNoFile) {
   }
 }
 
+// The 8-byte PNG signature.
+bool has_png_signature(const std::string& bytes) {
+  return bytes.size() >= 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(Cli, ExponentsPlotWritesAPngAndKeepsStdout) {
+  TemporaryFolder folder;
+  const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
+  const std::string png = (folder.path() / "multipliers.png").string();
+  const CliRun plain = floquet_cli({"exponents", model, "--json"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliRun r = floquet_cli({"exponents", model, "--json", "--plot", png});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, plain.out);  // --plot adds nothing to standard output
+  EXPECT_EQ(r.err, "");
+  const std::string bytes = slurp(png);
+  EXPECT_TRUE(has_png_signature(bytes));
+  EXPECT_GT(bytes.size(), 10000u);
+  // Nothing else in the folder: no temporary file left beside the PNG.
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder.path()))
+    ++files;
+  EXPECT_EQ(files, 1);
+
+  const CliRun table = floquet_cli({"exponents", model, "--plot", png});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("stability: stable"), std::string::npos) << table.out;
+}
+
+TEST(Cli, ExponentsPlotIntoAMissingFolderLeavesNothing) {
+  TemporaryFolder folder;
+  const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
+  const std::string png = (folder.path() / "missing" / "multipliers.png").string();
+  const CliRun r = floquet_cli({"exponents", model, "--plot", png});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(std::filesystem::exists(png));
+  EXPECT_TRUE(std::filesystem::is_empty(folder.path()));
+  // A folder as the PNG path is bad input too.
+  const CliRun into_folder = floquet_cli({"exponents", model, "--plot", folder.path().string()});
+  EXPECT_EQ(into_folder.exit_code, 2) << into_folder.err;
+  EXPECT_TRUE(std::filesystem::is_empty(folder.path()));
+}
+
 TEST(Cli, HelpExitsZero) {
   const CliRun r = floquet_cli({"exponents", "--help"});
   EXPECT_EQ(r.exit_code, 0);

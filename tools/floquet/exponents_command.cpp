@@ -1,6 +1,12 @@
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -9,6 +15,7 @@
 #include "floquet/exponents.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
+#include "plot.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -20,6 +27,7 @@ struct ExponentsArguments {
   int max_steps = 1 << 16;
   std::string method = "magnus6";
   bool json = false;
+  std::string plot;  // --plot MULT.png, empty when not asked for
 };
 
 std::string complex_text(std::complex<double> z, int digits) {
@@ -69,7 +77,7 @@ void print_table(const Model& model, const ExponentResult& r, double tolerance) 
   std::printf("stability: %s\n", to_string(r.stability).c_str());
 }
 
-void print_json(const Model& model, const ExponentResult& r, double tolerance) {
+std::string exponents_json(const Model& model, const ExponentResult& r, double tolerance) {
   JsonWriter w;
   w.begin_object();
   w.key("model").value(model.name);
@@ -99,8 +107,58 @@ void print_json(const Model& model, const ExponentResult& r, double tolerance) {
   w.key("warnings");
   write_string_list(w, r.warnings);
   w.end_object();
-  std::cout << w.str() << "\n";
+  return w.str() + "\n";
 }
+
+// The --plot path must be in an existing folder; checked before any computation.
+void check_plot_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(fs::path(path)).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw InputError(path, "--plot", "the folder " + folder.string() + " does not exist");
+  if (fs::is_directory(fs::path(path), ec)) throw InputError(path, "--plot", "is a folder");
+}
+
+// A temporary file holding `content`, removed when the object goes out of scope.
+class TemporaryFile {
+ public:
+  TemporaryFile(const std::string& stem, const std::string& content) {
+    std::string pattern = (std::filesystem::temp_directory_path() / (stem + "-XXXXXX")).string();
+    const int fd = ::mkstemp(pattern.data());
+    if (fd < 0)
+      throw NumericalError("plot: cannot create a temporary file: " +
+                           std::string(std::strerror(errno)));
+    path_ = pattern;
+    std::size_t written = 0;
+    while (written < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        ::close(fd);
+        fail();
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) fail();
+  }
+  ~TemporaryFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  // The destructor does not run when the constructor throws: remove the file here.
+  [[noreturn]] void fail() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    throw NumericalError("plot: cannot write the temporary file " + path_);
+  }
+  std::string path_;
+};
 
 }  // namespace
 
@@ -120,8 +178,12 @@ Action add_exponents_command(CLI::App& app) {
                   "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
                   "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
+  sub->add_option("--plot", args->plot,
+                  "also draw the multipliers against the unit circle into this PNG file "
+                  "(tools/plot/plot_multipliers.py, needs python3-matplotlib)");
 
   return [args]() {
+    if (!args->plot.empty()) check_plot_path(args->plot);
     const Model model = load_model(args->model);
     ExponentOptions options;
     options.stepping.rule = parse_step_rule(args->method);
@@ -129,8 +191,14 @@ Action add_exponents_command(CLI::App& app) {
     options.tolerance = args->tolerance;
     options.max_steps = args->max_steps;
     const ExponentResult result = poincare_exponents(model.A, options);
+    const std::string json = exponents_json(model, result, options.tolerance);
+    if (!args->plot.empty()) {
+      // Drawn before anything is printed, so that a failure leaves neither output nor PNG.
+      const TemporaryFile data("floquet-exponents", json);
+      run_plot_script("plot_multipliers.py", {data.path(), args->plot});
+    }
     if (args->json) {
-      print_json(model, result, options.tolerance);
+      std::cout << json;
     } else {
       print_table(model, result, options.tolerance);
     }

@@ -1,0 +1,23 @@
+// Runs the matplotlib plot scripts of tools/plot/ (plot_chart.py, plot_multipliers.py) as child
+// processes of the command-line programs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace floquet::cli {
+
+// The folder of the plot scripts: the compile definition FLOQUET_PLOT_DIR, which
+// tools/CMakeLists.txt points at the source folder tools/plot/. An install step will have to
+// change it to the installed location of the scripts (e.g. share/floquet/plot/).
+const char* plot_directory();
+
+// Runs `/usr/bin/python3 <plot_directory()>/<script_name> arguments...` (posix_spawn, no shell),
+// with its standard output and error captured, and waits for it. Throws InputError when
+// /usr/bin/python3 or the script cannot be run, when matplotlib is missing (the scripts exit 3)
+// or when the script rejects its input (exit 2); NumericalError "plot: <script> failed (exit N):
+// <its last line>" on any other failure. The scripts write their PNG atomically, so a failure
+// leaves no partial file.
+void run_plot_script(const std::string& script_name, const std::vector<std::string>& arguments);
+
+}  // namespace floquet::cli

@@ -106,7 +106,7 @@ floquet_add_gtests(test_aqua_cli cli)
 # floquet chart through the program (and mpirun when OpenMPI is installed).
 add_executable(test_chart_cli tools/test_chart_cli.cpp)
 target_include_directories(test_chart_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(test_chart_cli PRIVATE GTest::gtest_main floquet_warnings)
+target_link_libraries(test_chart_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 if(NOT MPIEXEC_EXECUTABLE)
   set(MPIEXEC_EXECUTABLE "")
 endif()
@@ -114,9 +114,21 @@ target_compile_definitions(test_chart_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
   FLOQUET_MPIRUN="$<$<BOOL:${FLOQUET_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>"
   FLOQUET_CHECK_MATHIEU="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mathieu_chart.py"
-  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models")
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_chart_cli floquet)
 floquet_add_gtests(test_chart_cli cli)
+
+# The Python scripts (Debian's /usr/bin/python3 with python3-matplotlib and python3-scipy): the
+# plot scripts of tools/plot/ on synthetic charts and bad input, and the self-test of the scipy
+# cross-check of Mathieu charts (tests/tools/check_mathieu_chart.py). Both take a few seconds.
+add_test(NAME PlotScripts.SyntheticChartsAndBadInput
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_scripts.py ${FLOQUET_PLOT_DIR})
+add_test(NAME CheckMathieuChart.SelfTest
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mathieu_chart.py --self-test)
+set_tests_properties(PlotScripts.SyntheticChartsAndBadInput CheckMathieuChart.SelfTest
+  PROPERTIES LABELS "cli;slow" TIMEOUT 300)
+floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 
 # After every gtest_discover_tests() call, so that ctest reads it after the discovered tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${FLOQUET_SLOW_LABELS_FILE})

@@ -103,7 +103,7 @@ void run_segments(const ModelAtParameters& model_at, const ChartOptions& options
         for (std::size_t i = s * segment_length; i < std::min(total, (s + 1) * segment_length);
              ++i, ++done)
           chart.points[i] =
-              compute_point(model_at, chart.axes, grid_values(chart.axes, i), options, warm);
+              compute_point(model_at, chart.axes, chart.points[i].values, options, warm);
       }
     } catch (...) {
       std::lock_guard lock(failure_mutex);
@@ -162,6 +162,8 @@ Chart compute_chart(const ModelAtParameters& model_at, const std::vector<ChartAx
   for (const ChartAxis& axis : axes)
     total *= static_cast<std::size_t>(axis.count);
   chart.points.resize(total);
+  for (std::size_t i = 0; i < total; ++i)
+    chart.points[i].values = grid_values(axes, i);
   const std::size_t segment_length = axes.size() == 2
                                          ? static_cast<std::size_t>(axes[1].count)
                                          : static_cast<std::size_t>(options.segment_points);

@@ -102,6 +102,9 @@ TEST(ChartCli, BadInputExitsTwoWithOneLineAndNoOutput) {
       {"--vary", "a=0:1:3", "--set", "nope=1"},
       {"--vary", "a=0:1:3", "--set", "q"},
       {"--vary", "a=0:1:3", "--tol", "-1"},
+      {"--vary", "a=0:1:3", "--tol", "abc"},
+      {"--vary", "a=0:1:3", "--max-steps", "0"},
+      {"--vary", "a=0:1:3", "--threads", "-1"},
   };
   for (const auto& extra : cases) {
     std::vector<std::string> args{"chart", model};

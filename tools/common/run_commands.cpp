@@ -23,8 +23,10 @@ int run_commands(CLI::App& app, int argc, char** argv,
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help and its kin print and succeed
+    // A usage error is one line like every other error (CLI11 would add a second one).
+    std::cerr << program << ": error: " << one_line(e.what()) << " (see --help)\n";
+    return 2;
   }
   try {
     for (const auto& [name, action] : commands)

@@ -71,6 +71,7 @@ ChartOptions chart_options(const ChartArguments& a) {
 }
 
 int run(const ChartArguments& a) {
+  if (!a.plot.empty()) check_plot_path(a.plot);
   const ParametricModel model = load_parametric_model(a.model);
   const std::vector<double> base = apply_settings(model, a.set);
   std::vector<ChartAxis> axes;
@@ -123,13 +124,10 @@ Action add_chart_command(CLI::App& app) {
       ->take_all();
   sub->add_option("--set", args->set, "NAME=VALUE for a parameter that is not varied");
   sub->add_option("--tol", args->tolerance, "relative tolerance of every point's exponents")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--max-steps", args->max_steps, "cap of the automatic step count per point")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "points computed at once; 0 = all cores")
-      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--method", args->method, "step rule (as for 'floquet exponents')")
       ->capture_default_str();

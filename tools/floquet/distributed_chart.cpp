@@ -7,6 +7,9 @@
 #include "floquet/errors.hpp"
 
 #ifdef FLOQUET_WITH_MPI
+// The C API only (OpenMPI and MPICH otherwise pull in their deprecated C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 

@@ -1,6 +1,12 @@
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,6 +17,7 @@
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
 #include "model_settings.hpp"
+#include "plot.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -23,6 +30,7 @@ struct ExponentsArguments {
   int max_steps = 1 << 16;
   std::string method = "magnus6";
   bool json = false;
+  std::string plot;  // --plot MULT.png, empty when not asked for
 };
 
 std::string complex_text(std::complex<double> z, int digits) {
@@ -72,7 +80,7 @@ void print_table(const Model& model, const ExponentResult& r, double tolerance) 
   std::printf("stability: %s\n", to_string(r.stability).c_str());
 }
 
-void print_json(const Model& model, const ExponentResult& r, double tolerance) {
+std::string exponents_json(const Model& model, const ExponentResult& r, double tolerance) {
   JsonWriter w;
   w.begin_object();
   w.key("model").value(model.name);
@@ -102,8 +110,48 @@ void print_json(const Model& model, const ExponentResult& r, double tolerance) {
   w.key("warnings");
   write_string_list(w, r.warnings);
   w.end_object();
-  std::cout << w.str() << "\n";
+  return w.str() + "\n";
 }
+
+// A temporary file holding `content`, removed when the object goes out of scope.
+class TemporaryFile {
+ public:
+  TemporaryFile(const std::string& stem, const std::string& content) {
+    std::string pattern = (std::filesystem::temp_directory_path() / (stem + "-XXXXXX")).string();
+    const int fd = ::mkstemp(pattern.data());
+    if (fd < 0)
+      throw NumericalError("plot: cannot create a temporary file: " +
+                           std::string(std::strerror(errno)));
+    path_ = pattern;
+    std::size_t written = 0;
+    while (written < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        ::close(fd);
+        fail();
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) fail();
+  }
+  ~TemporaryFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  // The destructor does not run when the constructor throws: remove the file here.
+  [[noreturn]] void fail() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    throw NumericalError("plot: cannot write the temporary file " + path_);
+  }
+  std::string path_;
+};
 
 }  // namespace
 
@@ -124,8 +172,12 @@ Action add_exponents_command(CLI::App& app) {
                   "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
   add_set_option(*sub, args->settings);
+  sub->add_option("--plot", args->plot,
+                  "also draw the multipliers against the unit circle into this PNG file "
+                  "(tools/plot/plot_multipliers.py, needs python3-matplotlib)");
 
   return [args]() {
+    if (!args->plot.empty()) check_plot_path(args->plot);
     const Model model = load_model_with_settings(args->model, args->settings);
     ExponentOptions options;
     options.stepping.rule = parse_step_rule(args->method);
@@ -133,8 +185,14 @@ Action add_exponents_command(CLI::App& app) {
     options.tolerance = args->tolerance;
     options.max_steps = args->max_steps;
     const ExponentResult result = poincare_exponents(model.A, options);
+    const std::string json = exponents_json(model, result, options.tolerance);
+    if (!args->plot.empty()) {
+      // Drawn before anything is printed, so that a failure leaves neither output nor PNG.
+      const TemporaryFile data("floquet-exponents", json);
+      run_plot_script("plot_multipliers.py", {data.path(), args->plot});
+    }
     if (args->json) {
-      print_json(model, result, options.tolerance);
+      std::cout << json;
     } else {
       print_table(model, result, options.tolerance);
     }

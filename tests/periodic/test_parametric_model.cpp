@@ -1,6 +1,7 @@
 // Parametric model files: instantiation against hand-written equivalent files, expressions, every
 // error naming file + key path + expression, and concurrent instantiation.
 #include "floquet/parametric_model.hpp"
+#include "model_equality.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,8 @@
 
 namespace {
 
+using floquet::testing::expect_same;
+
 using namespace floquet;
 using floquet::testing::examples_dir;
 
@@ -28,34 +31,6 @@ std::string num(double x) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, end);
-}
-
-void expect_identical(const PeriodicMatrix& a, const PeriodicMatrix& b) {
-  ASSERT_EQ(a.form(), b.form());
-  EXPECT_EQ(a.period(), b.period());
-  EXPECT_EQ(a.constant_term(), b.constant_term());
-  ASSERT_EQ(a.harmonics().size(), b.harmonics().size());
-  for (std::size_t k = 0; k < a.harmonics().size(); ++k) {
-    EXPECT_EQ(a.harmonics()[k].order, b.harmonics()[k].order);
-    EXPECT_EQ(a.harmonics()[k].cos, b.harmonics()[k].cos);
-    EXPECT_EQ(a.harmonics()[k].sin, b.harmonics()[k].sin);
-  }
-  ASSERT_EQ(a.samples().size(), b.samples().size());
-  for (std::size_t j = 0; j < a.samples().size(); ++j)
-    EXPECT_EQ(a.samples()[j], b.samples()[j]);
-  EXPECT_EQ(a.interpolation(), b.interpolation());
-}
-
-void expect_identical(const Model& a, const Model& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.period, b.period);
-  EXPECT_EQ(a.omega, b.omega);
-  EXPECT_EQ(a.states, b.states);
-  expect_identical(a.A, b.A);
-  ASSERT_EQ(a.B.has_value(), b.B.has_value());
-  if (a.B) expect_identical(*a.B, *b.B);
-  ASSERT_EQ(a.C.has_value(), b.C.has_value());
-  if (a.C) expect_identical(*a.C, *b.C);
 }
 
 std::string mathieu_by_hand(double a, double q) {
@@ -74,10 +49,10 @@ TEST(ParametricModel, MathieuChartEqualsHandWrittenModelsAtSeveralValues) {
   for (const auto& [a, q] : std::vector<std::pair<double, double>>{
            {1.0, 0.2}, {2.5, 0.5}, {-0.3, 1.7}, {0.0, 0.0}, {1e-3, 12.25}}) {
     SCOPED_TRACE("a = " + num(a) + ", q = " + num(q));
-    expect_identical(pm.instantiate({a, q}), parse_model(mathieu_by_hand(a, q)));
+    expect_same(pm.instantiate({a, q}), parse_model(mathieu_by_hand(a, q)));
   }
-  expect_identical(load_model(examples_dir() / "mathieu-chart.yaml"),
-                   parse_model(mathieu_by_hand(1.0, 0.2)));
+  expect_same(load_model(examples_dir() / "mathieu-chart.yaml"),
+              parse_model(mathieu_by_hand(1.0, 0.2)));
 }
 
 // Expressions in every piece: harmonic sin, samples, a plain B and a harmonic C.
@@ -105,9 +80,9 @@ TEST(ParametricModel, ExpressionsInSamplesHarmonicsBAndC) {
   for (const auto& [k, c] :
        std::vector<std::pair<double, double>>{{3, 0.5}, {7.25, -1.5}, {0.1, 0.75}}) {
     SCOPED_TRACE("k = " + num(k) + ", c = " + num(c));
-    expect_identical(pm.instantiate({k, c}), parse_model(every_piece_by_hand(k, c)));
+    expect_same(pm.instantiate({k, c}), parse_model(every_piece_by_hand(k, c)));
   }
-  expect_identical(parse_model(every_piece), parse_model(every_piece_by_hand(3, 0.5)));
+  expect_same(parse_model(every_piece), parse_model(every_piece_by_hand(3, 0.5)));
 }
 
 TEST(ParametricModel, PiAndFunctions) {
@@ -127,7 +102,7 @@ TEST(ParametricModel, PlainFileHasNoParametersAndLoadsAsBefore) {
   const ParametricModel pm = load_parametric_model(examples_dir() / "damped-mathieu.yaml");
   EXPECT_FALSE(pm.has_parameters());
   EXPECT_TRUE(pm.default_values().empty());
-  expect_identical(pm.instantiate({}), load_model(examples_dir() / "damped-mathieu.yaml"));
+  expect_same(pm.instantiate({}), load_model(examples_dir() / "damped-mathieu.yaml"));
   EXPECT_THROW(pm.index_of("a"), InputError);
 }
 
@@ -278,8 +253,7 @@ TEST(ParametricModel, ConcurrentInstantiationGivesTheSequentialResults) {
     for (int i = 0; i < count; i += 97) {
       const Model expected =
           parse_model(every_piece_by_hand(values(i, thread)[0], values(i, thread)[1]));
-      expect_identical(results[static_cast<std::size_t>(thread)][static_cast<std::size_t>(i)],
-                       expected);
+      expect_same(results[static_cast<std::size_t>(thread)][static_cast<std::size_t>(i)], expected);
     }
   for (int thread = 0; thread < 2; ++thread)
     for (int i = 0; i < count; ++i) {

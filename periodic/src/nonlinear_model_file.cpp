@@ -1,5 +1,4 @@
 #include "floquet/nonlinear_model_file.hpp"
-#include "floquet/constants.hpp"
 
 #include <muParser.h>
 
@@ -9,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/internal/yaml_reader.hpp"
 

@@ -1,10 +1,10 @@
 #include "aqua/gait.hpp"
-#include "floquet/constants.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 
 namespace aqua {

@@ -1,9 +1,9 @@
 #include "aqua/params.hpp"
-#include "floquet/constants.hpp"
 
 #include <cmath>
 #include <string>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/internal/yaml_reader.hpp"
 

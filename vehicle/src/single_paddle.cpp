@@ -1,5 +1,4 @@
 #include "aqua/single_paddle.hpp"
-#include "floquet/constants.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +8,9 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "aqua/thrust_law.hpp"
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 
 namespace aqua {
 
@@ -32,6 +33,21 @@ struct Rig {
 
 }  // namespace
 
+bool SinglePaddleOptions::is_valid(std::string* why) const {
+  return floquet::OptionsCheck(why)
+      .nested(model)
+      .require(samples_per_period >= 8, "samples_per_period", "must be at least 8")
+      .require(shooting_tolerance > 0.0, "shooting_tolerance", "must be > 0 (rad)")
+      .require(relative_tolerance > 0.0 && relative_tolerance < 1.0 && absolute_tolerance > 0.0,
+               "relative_tolerance", "the integrator tolerances must be in (0, 1)")
+      .ok();
+}
+
+std::string SinglePaddleThrust::brief_report() const {
+  return status_report() + ": mean thrust " + floquet::format_number(mean_thrust) + " N after " +
+         std::to_string(shooting_iterations) + " shooting iterations";
+}
+
 SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, double amplitude,
                                         double period, double speed,
                                         const SinglePaddleOptions& options) {
@@ -40,8 +56,7 @@ SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, dou
   if (!(std::isfinite(period) && period > 0.0))
     throw floquet::InputError("", "period", "must be > 0 (s)");
   if (!std::isfinite(speed)) throw floquet::InputError("", "speed", "must be finite (m/s)");
-  if (options.samples_per_period < 8)
-    throw floquet::InputError("", "samples_per_period", "must be at least 8");
+  floquet::require_valid(options);
 
   const PaddleModel model(parameters.paddle, parameters.rho, options.model);
   const double offset = floquet::pi / 2;  // any offset: the rig is symmetric about it

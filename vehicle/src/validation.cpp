@@ -1,10 +1,10 @@
 #include "aqua/validation.hpp"
-#include "floquet/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "aqua/thrust_law.hpp"
+#include "floquet/constants.hpp"
 
 namespace aqua {
 

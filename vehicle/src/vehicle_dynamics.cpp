@@ -1,8 +1,8 @@
 #include "aqua/vehicle_dynamics.hpp"
-#include "floquet/constants.hpp"
 
 #include <cmath>
 
+#include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 
 namespace aqua {

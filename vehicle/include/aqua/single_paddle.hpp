@@ -2,10 +2,12 @@
 // the periodic steady state of the motor loop and the thrust it produces.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "aqua/paddle.hpp"
 #include "aqua/params.hpp"
+#include "floquet/status.hpp"
 
 namespace aqua {
 
@@ -21,9 +23,12 @@ struct SinglePaddleOptions {
   double shooting_tolerance = 1e-11;  // on |θ(P) − θ(0)| (rad)
   double relative_tolerance = 1e-10;  // of the Dormand–Prince 5(4) integrator
   double absolute_tolerance = 1e-12;
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
-struct SinglePaddleThrust {
+// status: converged (a shooting that does not converge throws floquet::NumericalError).
+struct SinglePaddleThrust : floquet::Outcome {
   double mean_thrust = 0.0;                   // time average over one period at steady state (N)
   double mean_side_force = 0.0;               // (N), 0 for a symmetric stroke
   double max_thrust = 0.0, min_thrust = 0.0;  // instantaneous extremes (N)
@@ -35,6 +40,9 @@ struct SinglePaddleThrust {
   std::vector<double> time;    // one steady period, samples_per_period points from 0 (s)
   std::vector<double> thrust;  // instantaneous thrust (N)
   std::vector<double> angle;   // paddle angle γ relative to the thrust line (rad)
+
+  // "converged: mean thrust 0.221 N after 3 shooting iterations"
+  std::string brief_report() const;
 };
 
 // Commanded γ_d = (A/2) sin(2πt/P) on a hip held fixed in water moving at `speed` (m/s) towards

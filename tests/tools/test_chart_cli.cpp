@@ -54,10 +54,13 @@ TEST(ChartCli, MpiRunGivesTheSameBytes) {
       floquet_cli({"chart", model, "--vary", "a=0:6:13", "--vary", "q=0:2:5", "--out", threaded});
   ASSERT_EQ(t.exit_code, 0) << t.err;
   // As root (CI) OpenMPI needs the two variables; --oversubscribe allows 2 ranks on any machine.
-  const CliRun m = run_cli("/usr/bin/env",
-                           {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1", mpirun,
-                            "--oversubscribe", "-np", "2", FLOQUET_CLI, "chart", model, "--vary",
-                            "a=0:6:13", "--vary", "q=0:2:5", "--threads", "1", "--out", ranks});
+  // OpenMPI's own plugins leak at MPI_Finalize, so a sanitizer build checks no leaks in this run
+  // (ASAN_OPTIONS is ignored by a normal build).
+  const CliRun m =
+      run_cli("/usr/bin/env", {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+                               "ASAN_OPTIONS=detect_leaks=0", mpirun, "--oversubscribe", "-np", "2",
+                               FLOQUET_CLI, "chart", model, "--vary", "a=0:6:13", "--vary",
+                               "q=0:2:5", "--threads", "1", "--out", ranks});
   ASSERT_EQ(m.exit_code, 0) << m.out << m.err;
   EXPECT_EQ(slurp(ranks), slurp(threaded));
 }

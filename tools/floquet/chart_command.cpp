@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -128,6 +128,19 @@ void run_segments(const ModelAtParameters& model_at, const ChartOptions& options
   if (options.progress) options.progress(done, todo);
 }
 
+std::size_t count_unconverged(const Chart& chart) {
+  std::size_t count = 0;
+  for (const ChartPoint& p : chart.points)
+    count += p.computed && p.status != Status::converged;
+  return count;
+}
+
+// One warning (and status not_converged) when any computed point missed the tolerance.
+void warn_unconverged(Chart& chart) {
+  if (const std::size_t count = count_unconverged(chart); count > 0)
+    chart.warn(std::to_string(count) + " points did not meet the tolerance", Status::not_converged);
+}
+
 std::string shortest(double x) {
   char buffer[64];
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
@@ -168,12 +181,7 @@ Chart compute_chart(const ModelAtParameters& model_at, const std::vector<ChartAx
                                          ? static_cast<std::size_t>(axes[1].count)
                                          : static_cast<std::size_t>(options.segment_points);
   run_segments(model_at, options, chart, segment_length);
-  std::size_t unconverged = 0;
-  for (const ChartPoint& p : chart.points)
-    unconverged += p.computed && p.status != Status::converged;
-  if (unconverged > 0)
-    chart.warn(std::to_string(unconverged) + " points did not meet the tolerance",
-               Status::not_converged);
+  warn_unconverged(chart);
   return chart;
 }
 
@@ -188,26 +196,21 @@ Chart merge_chart_parts(const std::vector<Chart>& parts) {
     for (std::size_t i = 0; i < part.points.size(); ++i)
       if (part.points[i].computed) merged.points[i] = part.points[i];
   }
-  std::size_t unconverged = 0, missing = 0;
-  for (const ChartPoint& p : merged.points) {
+  std::size_t missing = 0;
+  for (const ChartPoint& p : merged.points)
     missing += !p.computed;
-    unconverged += p.computed && p.status != Status::converged;
-  }
   if (missing > 0)
     merged.warn(std::to_string(missing) + " points were computed by no part",
                 Status::numerical_issue);
-  if (unconverged > 0)
-    merged.warn(std::to_string(unconverged) + " points did not meet the tolerance",
-                Status::not_converged);
+  warn_unconverged(merged);
   return merged;
 }
 
 std::string Chart::brief_report() const {
-  std::size_t unstable = 0, unconverged = 0;
-  for (const ChartPoint& p : points) {
+  std::size_t unstable = 0;
+  for (const ChartPoint& p : points)
     unstable += p.stability == Stability::unstable;
-    unconverged += p.computed && p.status != Status::converged;
-  }
+  const std::size_t unconverged = count_unconverged(*this);
   std::string grid = std::to_string(axes.empty() ? 0 : axes[0].count);
   if (axes.size() == 2) grid += " x " + std::to_string(axes[1].count);
   return status_report() + ": " + std::to_string(points.size()) + " points (" + grid + "), " +

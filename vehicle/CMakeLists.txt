@@ -18,6 +18,9 @@ add_library(floquet_vehicle
   src/straight_swim.cpp
   src/periodic_vehicle.cpp
   src/vehicle_linearization.cpp
+  src/controllers/pid.cpp
+  src/controllers/model_based.cpp
+  src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -64,6 +64,10 @@ ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const Thru
                                  const Controller& controller, const Maneuver& maneuver,
                                  const ClosedLoopOptions& options = {});
 
+// Ideal-force mode without a thrust map (options.ideal_force must be set: InputError otherwise).
+ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const Controller& controller,
+                                 const Maneuver& maneuver, const ClosedLoopOptions& options);
+
 // The run as CSV, one row per simulation sample: the simulate columns
 // t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r (SI, rad); the reference u_d,v_d,w_d,p_d,q_d,r_d,x_d,y_d,z_d,
 // phi_d,theta_d,psi_d; the commanded f_X,f_Y,f_Z,f_K,f_M,f_N; per paddle A_<name>,P_<name>,

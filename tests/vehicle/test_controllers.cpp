@@ -1,0 +1,174 @@
+// PID (3.5), MBL (3.9) and MBNL (3.12) on their own and in the closed loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "aqua/body.hpp"
+#include "aqua/closed_loop.hpp"
+#include "aqua/controllers/model_based.hpp"
+#include "aqua/controllers/pid.hpp"
+#include "aqua/vehicle_state.hpp"
+#include "floquet/errors.hpp"
+
+namespace {
+
+using aqua::Matrix6;
+using aqua::Vector6;
+using std::numbers::pi;
+
+aqua::ControllerInput input_at(double t) {
+  aqua::ControllerInput in;
+  in.t = t;
+  in.eta << 1.0, -0.5, 0.2, 0.1, -0.05, 0.3;
+  in.nu << 0.4, 0.02, -0.01, 0.03, 0.0, -0.02;
+  in.reference.position << 1.2, -0.4, 0.1, 0.0, 0.0, 0.0;
+  in.reference.velocity << 0.5, 0.0, 0.0, 0.0, 0.0, 0.0;
+  return in;
+}
+
+// J₁ of (2.4) written out (zyx Euler angles), independently of body.cpp.
+Eigen::Matrix3d rotation(double phi, double theta, double psi) {
+  return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+TEST(PidController, ForceIsEquation35WithThePositionErrorsInTheBodyFrame) {
+  const aqua::PidGains g = aqua::thesis_simulation_gains();
+  const aqua::PidController pid(g);
+  aqua::ControllerInput in = input_at(0.0);
+  aqua::ControllerState s = pid.initial_state(in);
+  const Vector6 f0 = pid.update(in, 0.0, s);
+
+  const Vector6 e_s = in.reference.position - in.eta;
+  const Vector6 e_v = in.reference.velocity - in.nu;
+  Matrix6 to_body = Matrix6::Identity();
+  to_body.topLeftCorner<3, 3>() = rotation(in.eta[3], in.eta[4], in.eta[5]).transpose();
+  const Vector6 expected = g.Kd.cwiseProduct(e_v) + to_body * g.Kp.cwiseProduct(e_s);
+  EXPECT_LT((f0 - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(PidController, IntegralIsExactForAnErrorLinearInTime) {
+  aqua::PidGains g;
+  g.KI << 1, 2, 3, 4, 5, 6;
+  const aqua::PidController pid(g);
+  // e_s(t) = e0 + k t with the vehicle level and heading north: ∫ e_s = e0 t + k t²/2.
+  aqua::ControllerInput in;
+  const Vector6 e0 = (Vector6() << 0.1, -0.2, 0.3, 0.01, -0.02, 0.03).finished();
+  const Vector6 k = (Vector6() << 0.5, 0.1, -0.2, 0.02, 0.01, -0.01).finished();
+  in.reference.position = e0;
+  aqua::ControllerState s = pid.initial_state(in);
+  Vector6 f = pid.update(in, 0.0, s);
+  const double dt = 0.05;
+  for (int n = 1; n <= 40; ++n) {
+    in.t = n * dt;
+    in.reference.position = e0 + k * in.t;
+    f = pid.update(in, dt, s);
+  }
+  const double t = in.t;
+  const Vector6 expected = g.KI.cwiseProduct(e0 * t + 0.5 * k * t * t);
+  EXPECT_LT((f - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(PidController, YawErrorIsWrappedTheShortWayRound) {
+  Vector6 reference = Vector6::Zero(), eta = Vector6::Zero();
+  reference[5] = pi - 0.1;
+  eta[5] = -pi + 0.1;
+  EXPECT_NEAR(aqua::position_error(reference, eta)[5], -0.2, 1e-12);
+  reference[3] = -3.0;
+  eta[3] = 3.0;
+  EXPECT_NEAR(aqua::position_error(reference, eta)[3], 2.0 * pi - 6.0, 1e-12);
+}
+
+TEST(PidController, RejectsNegativeOrNonFiniteGains) {
+  aqua::PidGains g = aqua::thesis_simulation_gains();
+  g.Kp[4] = -1.0;
+  try {
+    aqua::PidController pid(g);
+    FAIL() << "accepted a negative gain";
+  } catch (const floquet::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Kp[4]"), std::string::npos) << e.what();
+  }
+  g = aqua::thesis_simulation_gains();
+  g.KI[0] = std::nan("");
+  EXPECT_THROW(aqua::PidController{g}, floquet::InputError);
+}
+
+TEST(ModelBasedController, MbnlAndMblAgreeWhenTheVehicleIsOnItsReference) {
+  const aqua::VehicleParameters p;
+  const aqua::PidGains g = aqua::thesis_simulation_gains();
+  const aqua::ModelBasedController mbl(p, g, aqua::ModelBasedForm::linearizing);
+  const aqua::ModelBasedController mbnl(p, g, aqua::ModelBasedForm::nonlinear);
+  aqua::ControllerInput in = input_at(0.0);
+  in.reference.velocity << 0.45, 0.05, -0.02, 0.1, -0.03, 0.02;
+  in.reference.acceleration << 0.1, 0.0, 0.02, -0.3, 0.0, 0.05;
+  const Vector6 before = mbl.model_force(in) - mbnl.model_force(in);
+  EXPECT_GT(before.norm(), 1e-3);  // they differ off the reference …
+  in.nu = in.reference.velocity;
+  const Vector6 on = mbl.model_force(in) - mbnl.model_force(in);
+  EXPECT_LT(on.norm(), 1e-14);  // … and agree on it
+  // M v̇_d + C(v)v + D(v)v + g + b, term by term.
+  const Vector6& v = in.nu;
+  const Vector6 expected = aqua::mass_matrix(p.body) * in.reference.acceleration +
+                           aqua::coriolis_matrix(p.body, v) * v +
+                           aqua::damping_matrix(p.body, v) * v + aqua::restoring_forces(p, in.eta);
+  EXPECT_LT((mbl.model_force(in) - expected).norm(), 1e-14);
+  EXPECT_EQ(mbl.name(), "mbl");
+  EXPECT_EQ(mbnl.name(), "mbnl");
+}
+
+// A surge step for the closed loop: u from `from` to `to` at t = 0, x_d = to·t.
+aqua::Maneuver surge_step(double from, double to, double duration) {
+  aqua::Maneuver m;
+  m.name = "test-surge-step";
+  m.duration = duration;
+  m.initial.nu[0] = from;
+  m.reference = [to](double t) {
+    aqua::Reference r;
+    r.velocity[0] = to;
+    r.position[0] = to * t;
+    return r;
+  };
+  m.tracked = aqua::state_index::u;
+  m.step_from = from;
+  m.step_to = to;
+  return m;
+}
+
+// On the ideal-force vehicle MBL cancels (2.6)'s nonlinear terms exactly, so the surge error
+// obeys (3.10): M₁₁ ë + K_d ė + K_p e + K_I ∫e = 0 (a surge-only motion has C(ν)ν = 0). Its
+// solution here is integrated independently (RK4 on the 3-state linear system).
+TEST(ModelBasedController, MblOnTheIdealForceVehicleFollowsTheLinearErrorDynamics310) {
+  const aqua::VehicleParameters p;
+  const aqua::PidGains g = aqua::thesis_simulation_gains();
+  const aqua::ModelBasedController mbl(p, g, aqua::ModelBasedForm::linearizing);
+  aqua::ClosedLoopOptions o;
+  o.ideal_force = true;
+  o.update_interval = 0.001;  // a near-continuous controller: the zero-order hold error is O(dt)
+  o.simulation.output_interval = 0.1;
+  const aqua::Maneuver m = surge_step(0.3, 0.5, 6.0);
+  const aqua::ClosedLoopResult r = aqua::run_closed_loop(p, mbl, m, o);
+  ASSERT_EQ(r.status, floquet::Status::converged);
+
+  const double mass = aqua::mass_matrix(p.body)(0, 0);
+  Eigen::Matrix3d A;  // (∫e, e, ė)' = A (∫e, e, ė)
+  A << 0, 1, 0, 0, 0, 1, -g.KI[0] / mass, -g.Kp[0] / mass, -g.Kd[0] / mass;
+  Eigen::Vector3d z(0.0, 0.0, 0.2);
+  double t = 0.0, largest = 0.0;
+  const double h = 1e-4;
+  for (const aqua::TrajectorySample& s : r.simulation.samples) {
+    while (t < s.t - 1e-12) {
+      const Eigen::Vector3d k1 = A * z, k2 = A * (z + 0.5 * h * k1), k3 = A * (z + 0.5 * h * k2),
+                            k4 = A * (z + h * k3);
+      z += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t += h;
+    }
+    largest = std::max(largest, std::abs(aqua::surge_speed(s.x) - (0.5 - z[2])));
+    EXPECT_LT(std::abs(s.x[aqua::state_index::v]), 1e-12);
+  }
+  EXPECT_LT(largest, 2e-4);  // of a 0.2 m/s step
+}
+
+}  // namespace

@@ -1,0 +1,275 @@
+#include "aqua/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "aqua/vehicle_state.hpp"
+#include "floquet/constants.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+
+namespace aqua {
+
+bool ClosedLoopOptions::is_valid(std::string* why) const {
+  floquet::OptionsCheck check(why);
+  check.require(std::isfinite(duration) && duration >= 0.0, "duration", "must be >= 0 (s)")
+      .require(std::isfinite(update_interval) && update_interval > 0.0, "update_interval",
+               "must be > 0 (s)")
+      .require(std::isfinite(period_weight_ratio) && period_weight_ratio > 0.0,
+               "period_weight_ratio", "must be a finite number > 0");
+  return check.ok();
+}
+
+namespace {
+
+// The largest period-mean thrust the paddle reaches at period P and axial speed u within the
+// amplitude limit, and the amplitude giving it (bisection on the thrust the map can invert).
+std::pair<double, double> saturated_thrust(const ThrustMap& map, double thrust, double P,
+                                           double u) {
+  double low = 0.0, high = thrust, amplitude = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (low + high);
+    if (const std::optional<double> A = map.amplitude_for(mid, P, u)) {
+      low = mid;
+      amplitude = *A;
+    } else {
+      high = mid;
+    }
+  }
+  return {low, amplitude};
+}
+
+// The loop between the simulator and the controller: the controller's state, the paddle phase
+// as the simulator continues it, and the log of updates.
+class ControlLoop {
+ public:
+  ControlLoop(const VehicleParameters& parameters, const ThrustMap* map,
+              const Controller& controller, const Maneuver& maneuver,
+              const ClosedLoopOptions& options)
+      : parameters_(parameters),
+        map_(map),
+        controller_(controller),
+        maneuver_(maneuver),
+        options_(options) {
+    // (2.30) with a large period weight: the period stays at P0 (§4.1.4).
+    parameters_.gait.weight_period = options.period_weight_ratio * parameters.gait.weight_amplitude;
+    reference_gait_.period = parameters.gait.P0;
+    reference_gait_.phase = gait_phase(parameters, 0);
+  }
+
+  // The commanded paddle motion from t on (schedule mode).
+  Gait command(double t, const VehicleState& x) {
+    ControlUpdate& u = control(t, x);
+    const double speed = surge_speed(x);
+    ReverseSolution reverse = reverse_model(parameters_, *map_, u.force, speed);
+    saturate(reverse, speed, u);
+    u.gait = reverse.gait(parameters_);
+    continue_phase(t, u.gait[0]);
+    return u.gait;
+  }
+
+  // The force from t on (ideal-force mode; the paddle phase is a clock at P0).
+  Vector6 force(double t, const VehicleState& x) {
+    ControlUpdate& u = control(t, x);
+    PaddleCommand clock = reference_gait_;
+    continue_phase(t, clock);
+    return u.force;
+  }
+
+  std::vector<ControlUpdate> take_updates() { return std::move(updates_); }
+  int unrealised() const { return unrealised_; }
+  const std::string& first_shortfall() const { return first_shortfall_; }
+
+ private:
+  ControllerInput input_at(double t, const VehicleState& x) const {
+    ControllerInput in;
+    in.t = t;
+    in.eta = eta(x);
+    in.nu = nu(x);
+    const PaddleCommand& g = reference_gait_;
+    in.paddle_phase =
+        std::fmod(2.0 * floquet::pi * (t - phase_start_) / g.period + g.phase, 2.0 * floquet::pi);
+    if (in.paddle_phase < 0.0) in.paddle_phase += 2.0 * floquet::pi;
+    in.paddle_period = g.period;
+    in.reference = maneuver_.reference(t);
+    return in;
+  }
+
+  ControlUpdate& control(double t, const VehicleState& x) {
+    ControlUpdate u;
+    u.input = input_at(t, x);
+    if (updates_.empty()) state_ = controller_.initial_state(u.input);
+    const double dt = updates_.empty() ? 0.0 : t - updates_.back().input.t;
+    u.force = controller_.update(u.input, dt, state_);
+    u.diagnostics = controller_.diagnostics(state_);
+    updates_.push_back(std::move(u));
+    report_progress(t);
+    return updates_.back();
+  }
+
+  // The reference paddle's phase from t on, as the simulator continues it (simulator.cpp):
+  // its phase at t under the old command becomes the new command's phase.
+  void continue_phase(double t, const PaddleCommand& next) {
+    const PaddleCommand& old = reference_gait_;
+    const double phase = 2.0 * floquet::pi * (t - phase_start_) / old.period + old.phase;
+    reference_gait_ = next;
+    reference_gait_.phase = std::fmod(phase, 2.0 * floquet::pi);
+    phase_start_ = t;
+  }
+
+  // A paddle asked for more than it can give gets its largest thrust at the period the reverse
+  // model chose (instead of the fallback to (A0, P0), which would cut the thrust exactly when
+  // more is asked for); the update is marked as not realised.
+  void saturate(ReverseSolution& reverse, double speed, ControlUpdate& u) {
+    const double seen = 1.0 - parameters_.paddle.wake_fraction;
+    for (int i = 0; i < paddle_count; ++i) {
+      PaddleMotion& m = reverse.paddles[i];
+      if (m.status != PaddleMotionStatus::fallback) continue;
+      m.period = parameters_.gait.P0;
+      m.amplitude =
+          saturated_thrust(*map_, m.thrust, m.period, seen * speed * std::sin(m.offset)).second;
+      m.status = PaddleMotionStatus::at_limit;
+      if (u.realised && unrealised_ == 0)
+        first_shortfall_ = "first at t = " + floquet::format_number(u.input.t, 4) + " s: paddle " +
+                           paddle_names[i] + ": " + m.reason;
+      if (u.realised) ++unrealised_;
+      u.realised = false;
+    }
+  }
+
+  void report_progress(double t) const {
+    if (!options_.progress) return;
+    const double second = std::round(t);
+    if (second > 0.0 && std::abs(t - second) < 0.5 * options_.update_interval)
+      options_.progress("t = " + floquet::format_number(second, 6) + " s");
+  }
+
+  VehicleParameters parameters_;
+  const ThrustMap* map_;  // null in ideal-force mode
+  const Controller& controller_;
+  const Maneuver& maneuver_;
+  const ClosedLoopOptions& options_;
+  ControllerState state_;
+  PaddleCommand reference_gait_;  // the front-left paddle's command in force
+  double phase_start_ = 0.0;      // when it began
+  std::vector<ControlUpdate> updates_;
+  int unrealised_ = 0;
+  std::string first_shortfall_;
+};
+
+}  // namespace
+
+namespace {
+
+ClosedLoopResult run_loop(const VehicleParameters& parameters, const ThrustMap* map,
+                          const Controller& controller, const Maneuver& maneuver,
+                          const ClosedLoopOptions& options) {
+  floquet::require_valid(options);
+  if (!maneuver.reference) throw floquet::InputError("", "maneuver", "has no reference");
+  SimulationOptions simulation = options.simulation;
+  simulation.duration = options.duration > 0.0 ? options.duration : maneuver.duration;
+  simulation.current = maneuver.current;
+  ControlLoop loop(parameters, map, controller, maneuver, options);
+  ClosedLoopResult result;
+  if (options.ideal_force) {
+    const ForceSchedule schedule{options.update_interval,
+                                 [&](double t, const VehicleState& x) { return loop.force(t, x); }};
+    result.simulation = simulate(parameters, schedule, maneuver.initial, simulation);
+  } else {
+    const CommandSchedule schedule{options.update_interval, [&](double t, const VehicleState& x) {
+                                     return loop.command(t, x);
+                                   }};
+    result.simulation = simulate(parameters, schedule, maneuver.initial, simulation);
+  }
+  result.controller = controller.name();
+  result.maneuver = maneuver.name;
+  result.diagnostic_names = controller.diagnostic_names();
+  result.updates = loop.take_updates();
+  if (loop.unrealised() > 0)
+    result.warn("the paddles could not produce the commanded force at " +
+                    std::to_string(loop.unrealised()) + " of " +
+                    std::to_string(result.updates.size()) +
+                    " updates (saturated at their largest thrust), " + loop.first_shortfall(),
+                floquet::Status::not_converged);
+  return result;
+}
+
+}  // namespace
+
+ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const ThrustMap& map,
+                                 const Controller& controller, const Maneuver& maneuver,
+                                 const ClosedLoopOptions& options) {
+  return run_loop(parameters, &map, controller, maneuver, options);
+}
+
+ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const Controller& controller,
+                                 const Maneuver& maneuver, const ClosedLoopOptions& options) {
+  if (!options.ideal_force)
+    throw floquet::InputError("", "ideal_force",
+                              "a closed loop through the paddles needs a thrust map");
+  return run_loop(parameters, nullptr, controller, maneuver, options);
+}
+
+std::string ClosedLoopResult::brief_report() const {
+  const double u_end = simulation.samples.empty() ? 0.0 : surge_speed(simulation.samples.back().x);
+  const double t_end = simulation.samples.empty() ? 0.0 : simulation.samples.back().t;
+  return status_report() + ": " + controller + " on " + maneuver + ", " +
+         floquet::format_number(t_end, 4) + " s, " + std::to_string(updates.size()) +
+         " updates, final u " + floquet::format_number(u_end, 4) + " m/s";
+}
+
+namespace {
+
+void append_numbers(std::string& out, const double* v, int n) {
+  char buffer[40];
+  for (int k = 0; k < n; ++k) {
+    std::snprintf(buffer, sizeof buffer, ",%.12g", v[k]);
+    out += buffer;
+  }
+}
+
+std::string closed_loop_header(const ClosedLoopResult& result) {
+  std::string out =
+      "t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r,u_d,v_d,w_d,p_d,q_d,r_d,x_d,y_d,z_d,phi_d,theta_d,psi_d,"
+      "f_X,f_Y,f_Z,f_K,f_M,f_N";
+  for (const char* name : paddle_names)
+    out.append(",A_").append(name).append(",P_").append(name).append(",lambda_").append(name);
+  for (const std::string& name : result.diagnostic_names)
+    out.append(",").append(name);
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string closed_loop_csv(const ClosedLoopResult& result) {
+  std::string out = closed_loop_header(result);
+  std::size_t k = 0;  // the latest update at or before the sample
+  char buffer[40];
+  for (const TrajectorySample& s : result.simulation.samples) {
+    while (k + 1 < result.updates.size() && result.updates[k + 1].input.t <= s.t + 1e-9)
+      ++k;
+    std::snprintf(buffer, sizeof buffer, "%.10g", s.t);
+    out += buffer;
+    append_numbers(out, s.x.data(), 12);
+    if (result.updates.empty()) {
+      out += '\n';
+      continue;
+    }
+    const ControlUpdate& u = result.updates[k];
+    append_numbers(out, u.input.reference.velocity.data(), 6);
+    append_numbers(out, u.input.reference.position.data(), 6);
+    append_numbers(out, u.force.data(), 6);
+    for (const PaddleCommand& c : u.gait) {
+      const double command[3] = {c.amplitude, c.period, c.offset};
+      append_numbers(out, command, 3);
+    }
+    append_numbers(out, u.diagnostics.data(), static_cast<int>(u.diagnostics.size()));
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace aqua

@@ -97,7 +97,8 @@ add_executable(test_vehicle
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
   vehicle/test_periodic_vehicle.cpp
-  vehicle/test_controllers.cpp)
+  vehicle/test_controllers.cpp
+  vehicle/test_floquet_controller.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
@@ -107,6 +108,12 @@ floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.Simulated
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
   VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple)
+# (each trims the straight swim first, ~2.5 s)
+floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRateOnTheLinearPlant
+  FloquetControllerSwim.ATableOffByHalfAPeriodMissesThePlacedDecay
+  FloquetControllerSwim.GainIsTheTableAtTheMeasuredPhase
+  FloquetControllerSwim.ForceIsTheTrimForcePlusTheGainTimesTheStateDeviation
+  FloquetControllerSwim.IdealForceSurgeStepSettles)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
 target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})

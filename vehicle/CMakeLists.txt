@@ -20,6 +20,7 @@ add_library(floquet_vehicle
   src/vehicle_linearization.cpp
   src/controllers/pid.cpp
   src/controllers/model_based.cpp
+  src/vehicle_gains.cpp src/controllers/floquet_controller.cpp
   src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)

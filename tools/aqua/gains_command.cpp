@@ -1,17 +1,15 @@
-#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <numeric>
 #include <string>
 #include <vector>
 
+#include "aqua/vehicle_gains.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
-#include "floquet/floquet_factors.hpp"
 #include "floquet/format.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
@@ -32,36 +30,6 @@ struct GainsArguments {
   int gain_harmonics = 8;
 };
 
-// The thesis's default targets (§4.1.4: "critically damped"): every controlled mode real, at
-// −1 1/s (a 1 s time constant, no oscillation).
-constexpr double default_target = -1.0;
-
-// The thesis's η1–η6 (Table 4-1): the six integrator modes, whose exponents are zero. They are
-// the blocks with the six smallest |exponent|; each must be zero to 1e-6 1/s.
-std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source) {
-  const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
-  if (!f.is_modal())
-    throw floquet::NumericalError(
-        "the Floquet factors are not modal (a defective monodromy; a model from "
-        "--position-rows exact has Jordan blocks in its zero exponents): give --modes or use "
-        "--position-rows thesis");
-  std::vector<int> order(f.blocks().size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::abs(f.blocks()[a].exponent) < std::abs(f.blocks()[b].exponent);
-  });
-  std::vector<int> modes;
-  for (int k : order)
-    if (modes.size() < 6 && f.blocks()[k].size == 1 && std::abs(f.blocks()[k].exponent) < 1e-6)
-      modes.push_back(k);
-  if (modes.size() != 6)
-    throw floquet::InputError(source, "--modes",
-                              "the model does not have six zero exponents (the thesis's "
-                              "integrator modes eta1-eta6): give --modes");
-  std::sort(modes.begin(), modes.end());
-  return modes;
-}
-
 floquet::Model linear_model(const GainsArguments& a) {
   if (!a.linear_model.empty()) return floquet::load_model(a.linear_model);
   const VehicleLinearization r = linearize_vehicle(a.linear, a.linear.speed, "");
@@ -72,20 +40,18 @@ floquet::Model linear_model(const GainsArguments& a) {
 
 int run(const GainsArguments& a) {
   if (a.gain_harmonics < 0) throw floquet::InputError("", "--gain-harmonics", "must be >= 0");
-  floquet::PlacementRequest request;
-  if (!a.exponents.empty()) request.exponents = floquet::cli::parse_exponents(a.exponents);
-  request.modes = floquet::cli::parse_modes(a.modes);
+  VehicleGainOptions options;
+  if (!a.exponents.empty()) options.exponents = floquet::cli::parse_exponents(a.exponents);
+  options.modes = floquet::cli::parse_modes(a.modes);
+  options.phases = floquet::cli::parse_phases(a.phases, "--gain-phases");
+  options.harmonics = a.gain_harmonics;
   const floquet::Model model = linear_model(a);
   const std::string source = a.linear_model.empty() ? "" : a.linear_model;
-  if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
-  if (request.modes.empty()) request.modes = integrator_modes(model, source);
-  if (request.exponents.empty())
-    request.exponents.assign(request.modes.size(), std::complex<double>(default_target, 0.0));
-  floquet::PlacementOptions options;
-  options.grid = floquet::cli::parse_phases(a.phases, "--gain-phases");
-  options.harmonics = a.gain_harmonics;
-  const floquet::PlacementResult result =
-      floquet::place_exponents(model.A, *model.B, request, options);
+  // The defaults (the six integrator modes at -1, thesis 4.1.4) filled in once, for the sidecar.
+  const floquet::PlacementRequest request = vehicle_placement_request(model, options, source);
+  options.modes = request.modes;
+  options.exponents = request.exponents;
+  const floquet::PlacementResult result = vehicle_gain_table(model, options, source);
   const std::filesystem::path csv = a.out;
   const std::filesystem::path json =
       floquet::cli::write_gain_table_files(csv, model, request, result);

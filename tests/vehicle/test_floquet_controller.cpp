@@ -1,0 +1,344 @@
+// The Floquet controller (thesis §3.5.3, §4.1.4): on its own linear time-periodic plant, where
+// the controlled modal coordinates must decay exactly as placed, and in the closed loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "aqua/closed_loop.hpp"
+#include "aqua/controllers/floquet_controller.hpp"
+#include "aqua/vehicle_gains.hpp"
+#include "aqua/vehicle_linearization.hpp"
+#include "aqua/vehicle_state.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/floquet_factors.hpp"
+
+namespace {
+
+using aqua::Vector6;
+using std::numbers::pi;
+
+// One linearization and one gain table per test binary (the trim ≈ 2 s, the rest 0.3 s): the
+// straight swim at 0.5 m/s, as the thesis's controller (§4.1.4), 96 phases and 16 harmonics.
+struct SwimController {
+  aqua::VehicleParameters parameters = aqua::default_parameters();
+  aqua::VehicleLinearization linearization;
+  std::unique_ptr<aqua::FloquetController> controller;
+};
+
+const SwimController& swim_controller() {
+  static const SwimController fixture = [] {
+    SwimController f;
+    aqua::StraightSwimOptions swim;
+    swim.speed = 0.5;
+    floquet::LinearizationOptions options;
+    options.phases = 96;
+    options.harmonics = 16;
+    options.steady_state.tolerance = swim.steady_state.tolerance;  // as `aqua linearize`
+    f.linearization = aqua::linearize_straight_swim(f.parameters, swim, options);
+    f.controller = std::make_unique<aqua::FloquetController>(f.parameters, f.linearization,
+                                                             aqua::FloquetControllerOptions{});
+    return f;
+  }();
+  return fixture;
+}
+const aqua::VehicleParameters& parameters() {
+  return swim_controller().parameters;
+}
+const aqua::VehicleLinearization& linearization() {
+  return swim_controller().linearization;
+}
+const aqua::FloquetController& controller() {
+  return *swim_controller().controller;
+}
+
+// The controller on its own linear plant x' = A(t) x + B(t) (f − f*), x the deviation from a
+// zero reference (x_d = 0), with the controller evaluated at every RK4 stage (a continuous
+// controller) and the paddle phase a clock 2π t/P + δ_corners + phase_error.
+struct LinearRun {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> x;
+};
+
+LinearRun run_linear_plant(const aqua::FloquetController& controller, const floquet::Model& model,
+                           double reference_phase, const Eigen::VectorXd& x0, double duration,
+                           double phase_error = 0.0) {
+  const double P = model.period, h = P / 100.0;
+  const auto rate = [&](double t, const Eigen::VectorXd& x) {
+    aqua::ControllerInput in;
+    in.t = t;
+    in.nu = x.head<6>();
+    in.eta = x.tail<6>();
+    in.paddle_phase = std::fmod(2.0 * pi * t / P + reference_phase + phase_error, 2.0 * pi);
+    aqua::ControllerState state = controller.initial_state(in);
+    const Vector6 df = controller.update(in, 0.0, state) - controller.trim_force();
+    return Eigen::VectorXd(model.A(t) * x + (*model.B)(t)*df);
+  };
+  LinearRun run;
+  Eigen::VectorXd x = x0;
+  const int steps = static_cast<int>(std::lround(duration / h));
+  for (int n = 0; n <= steps; ++n) {
+    const double t = n * h;
+    run.t.push_back(t);
+    run.x.push_back(x);
+    const Eigen::VectorXd k1 = rate(t, x), k2 = rate(t + h / 2, x + h / 2 * k1),
+                          k3 = rate(t + h / 2, x + h / 2 * k2), k4 = rate(t + h, x + h * k3);
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return run;
+}
+
+// The controlled modal coordinates η_c = E_c F⁻¹(t) x (3.45), E_c the rows of the controlled
+// (1×1) blocks.
+Eigen::VectorXd controlled_modes(const floquet::FloquetFactors& factors,
+                                 const std::vector<int>& modes, double t,
+                                 const Eigen::VectorXd& x) {
+  const Eigen::VectorXd eta = factors.F_inverse(t) * x;
+  Eigen::VectorXd out(modes.size());
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    out[i] = eta[factors.blocks()[modes[i]].start];
+  return out;
+}
+
+// max_t ‖η_c(t) − e^{−t} η_c(0)‖ / ‖η_c(0)‖: (3.51) with K_i = 0 decouples the controlled modes,
+// η_c' = J'_c η_c with J'_c = −I, whatever the ignored modes do.
+double largest_modal_deviation(const LinearRun& run, const floquet::FloquetFactors& factors,
+                               const std::vector<int>& modes) {
+  const Eigen::VectorXd eta0 = controlled_modes(factors, modes, 0.0, run.x.front());
+  double largest = 0.0;
+  for (std::size_t n = 0; n < run.t.size(); ++n) {
+    const Eigen::VectorXd expected = std::exp(-run.t[n]) * eta0;
+    largest =
+        std::max(largest, (controlled_modes(factors, modes, run.t[n], run.x[n]) - expected).norm());
+  }
+  return largest / eta0.norm();
+}
+
+// A surge step for the closed loop: u from `from` to `to` at t = 0, x_d = to·t (as
+// test_controllers.cpp's).
+aqua::Maneuver surge_step(double from, double to, double duration) {
+  aqua::Maneuver m;
+  m.name = "test-surge-step";
+  m.duration = duration;
+  m.initial.nu[0] = from;
+  m.reference = [to](double t) {
+    aqua::Reference r;
+    r.velocity[0] = to;
+    r.position[0] = to * t;
+    return r;
+  };
+  m.tracked = aqua::state_index::u;
+  m.step_from = from;
+  m.step_to = to;
+  return m;
+}
+
+// The settling time of Table 4-3 as lsiminfo defines it, on the one-period trailing average of u
+// (the paddles make u oscillate at their period): the first time after which the average stays
+// within 2 % of the step around its final value; negative if it never settles.
+double surge_settling_time(const aqua::SimulationResult& run, const aqua::Maneuver& m,
+                           double period) {
+  const double band = 0.02 * std::abs(m.step_to - m.step_from);
+  const auto& samples = run.samples;
+  double settled = -1.0, sum = 0.0;
+  std::size_t first = 0;
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    sum += aqua::surge_speed(samples[n].x);
+    while (samples[n].t - samples[first].t > period - 1e-9)
+      sum -= aqua::surge_speed(samples[first++].x);
+    const double average = sum / static_cast<double>(n - first + 1);
+    const bool inside = std::abs(average - m.step_to) <= band;
+    if (!inside) settled = -1.0;
+    if (inside && settled < 0.0) settled = samples[n].t;
+  }
+  return settled;
+}
+
+double largest_abs_yaw(const aqua::SimulationResult& run) {
+  double largest = 0.0;
+  for (const aqua::TrajectorySample& s : run.samples)
+    largest = std::max(largest, std::abs(s.x[aqua::state_index::yaw]));
+  return largest;
+}
+
+Eigen::VectorXd some_deviation() {
+  Eigen::VectorXd x0(12);
+  x0 << 0.05, -0.02, 0.03, 0.1, -0.05, 0.04, 0.2, -0.1, 0.15, 0.05, -0.04, 0.1;
+  return x0;
+}
+
+// The modal coordinates are the closed-form check: with the table indexed by the measured phase
+// they follow e^{−t} to the plant integration's accuracy (measured 1.8e-9 over 6 s). Also with
+// δ_corners ≠ 0: the phase is then read relative to the corner paddles' phase at t = 0.
+TEST(FloquetControllerSwim, ControlledModesDecayAtThePlacedRateOnTheLinearPlant) {
+  const floquet::Model& model = linearization().model;
+  const floquet::FloquetFactors factors = floquet::compute_floquet_factors(model.A);
+  const std::vector<int>& modes = controller().placement().controlled_modes;
+  ASSERT_EQ(modes.size(), 6u);
+  const LinearRun run =
+      run_linear_plant(controller(), model, parameters().gait.delta_corners, some_deviation(), 6.0);
+  EXPECT_LT(largest_modal_deviation(run, factors, modes), 1e-6);
+
+  aqua::VehicleParameters shifted = parameters();
+  shifted.gait.delta_corners = 1.0;
+  const aqua::FloquetController other(shifted, linearization(), controller().placement());
+  const LinearRun again = run_linear_plant(other, model, 1.0, some_deviation(), 6.0);
+  EXPECT_LT(largest_modal_deviation(again, factors, modes), 1e-6);
+}
+
+// The alignment matters: the same run with the table half a period (or a quarter) off misses
+// e^{−t} by 2e-2 (1.2e-2) of the initial modal error, 10⁴ times the tolerance above.
+TEST(FloquetControllerSwim, ATableOffByHalfAPeriodMissesThePlacedDecay) {
+  const floquet::Model& model = linearization().model;
+  const floquet::FloquetFactors factors = floquet::compute_floquet_factors(model.A);
+  const std::vector<int>& modes = controller().placement().controlled_modes;
+  const double delta = parameters().gait.delta_corners;
+  for (double error : {pi, pi / 2}) {
+    const LinearRun run =
+        run_linear_plant(controller(), model, delta, some_deviation(), 6.0, error);
+    EXPECT_GT(largest_modal_deviation(run, factors, modes), 1e-3) << "phase error " << error;
+  }
+}
+
+TEST(FloquetControllerSwim, GainIsTheTableAtTheMeasuredPhase) {
+  const aqua::FloquetController& c = controller();
+  const std::vector<Eigen::MatrixXd>& table = c.placement().gains;
+  const double N = static_cast<double>(table.size()), P = c.period();
+  const double delta = parameters().gait.delta_corners;
+  for (std::size_t j : {std::size_t{0}, std::size_t{7}, table.size() / 2, table.size() - 1}) {
+    const double phase = delta + 2.0 * pi * static_cast<double>(j) / N;
+    EXPECT_NEAR(c.table_time(phase), P * static_cast<double>(j) / N, 1e-12);
+    EXPECT_NEAR(c.table_time(phase + 4.0 * pi), c.table_time(phase), 1e-12);
+    EXPECT_LT((c.gain(phase) - table[j]).norm(), 1e-9 * table[j].norm()) << "phase point " << j;
+  }
+  EXPECT_NEAR(c.table_time(delta - 0.5 * pi), 0.75 * P, 1e-12);
+}
+
+// f = f* + K_x(τ)(x − x_d): x = (ν, η), x_d = (v_d, s_d), the yaw error the short way round.
+TEST(FloquetControllerSwim, ForceIsTheTrimForcePlusTheGainTimesTheStateDeviation) {
+  const aqua::FloquetController& c = controller();
+  Vector6 expected_trim = Vector6::Zero();
+  expected_trim[0] = linearization().swim.surge_force;
+  EXPECT_EQ(c.trim_force(), expected_trim);
+  aqua::ControllerInput in;
+  in.t = 3.0;
+  in.paddle_phase = 2.0;
+  in.nu << 0.45, 0.01, -0.02, 0.03, -0.01, 0.02;
+  in.eta << 1.4, 0.1, -0.05, 0.02, -0.03, -pi + 0.1;
+  in.reference.velocity << 0.5, 0.0, 0.0, 0.0, 0.0, 0.0;
+  in.reference.position << 1.5, 0.0, 0.0, 0.0, 0.0, pi - 0.1;
+  Eigen::VectorXd deviation(12);
+  deviation << -0.05, 0.01, -0.02, 0.03, -0.01, 0.02, -0.1, 0.1, -0.05, 0.02, -0.03, 0.2;
+  EXPECT_LT((c.state_deviation(in) - deviation).norm(), 1e-12);
+  aqua::ControllerState state = c.initial_state(in);
+  const Vector6 f = c.update(in, 0.05, state);
+  EXPECT_LT((f - expected_trim - c.gain(2.0) * deviation).norm(), 1e-12 * f.norm());
+  ASSERT_EQ(c.diagnostics(state).size(), c.diagnostic_names().size());
+  EXPECT_DOUBLE_EQ(c.diagnostics(state)[0], c.table_time(2.0));
+  EXPECT_EQ(c.name(), "floquet");
+  // On the reference the force is the trim's alone.
+  in.nu = in.reference.velocity;
+  in.eta = in.reference.position;
+  EXPECT_LT((c.update(in, 0.05, state) - expected_trim).norm(), 1e-15);
+}
+
+// A stand-in for the straight-swim model with a hand-computable placement: per axis
+// ν' = −ν + f, η' = ν (exponents −1 and 0), constant, period 0.5 s.
+aqua::VehicleLinearization damped_integrators() {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12), B = Eigen::MatrixXd::Zero(12, 6);
+  A.topLeftCorner(6, 6) = -Eigen::MatrixXd::Identity(6, 6);
+  A.bottomLeftCorner(6, 6) = Eigen::MatrixXd::Identity(6, 6);
+  B.topRows(6) = Eigen::MatrixXd::Identity(6, 6);
+  aqua::VehicleLinearization lin;
+  lin.swim.surge_force = 1.25;
+  lin.model.period = 0.5;
+  lin.model.A = floquet::PeriodicMatrix::constant(0.5, A);
+  lin.model.B = floquet::PeriodicMatrix::constant(0.5, B);
+  return lin;
+}
+
+// Per axis the zero mode's left eigenvector is (1, 1), so the modal law K_x = [K_c 0] F⁻¹ is
+// k (1, 1) and the closed loop s² + (1 − k) s − k = (s + 1)(s − p) places p with k = p: the
+// integrator modes at −2 need K_x = −2 [I I], the damped modes stay at −1.
+TEST(FloquetController, PlacesTheIntegratorModesOfAnLtiStandInByHand) {
+  const aqua::VehicleLinearization lin = damped_integrators();
+  const std::vector<int> modes = aqua::integrator_modes(lin.model);
+  EXPECT_EQ(modes, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  aqua::FloquetControllerOptions o;
+  o.gains.exponents.assign(6, {-2.0, 0.0});
+  const aqua::FloquetController c(aqua::default_parameters(), lin, o);
+  Eigen::MatrixXd expected(6, 12);
+  expected << -2.0 * Eigen::MatrixXd::Identity(6, 6), -2.0 * Eigen::MatrixXd::Identity(6, 6);
+  for (double phase : {0.0, 1.0, 4.0})
+    EXPECT_LT((c.gain(phase) - expected).cwiseAbs().maxCoeff(), 1e-8) << "phase " << phase;
+  EXPECT_EQ(c.trim_force()[0], 1.25);
+  // The default targets: −1 on the six integrator modes.
+  const floquet::PlacementResult d = aqua::vehicle_gain_table(lin.model, {});
+  EXPECT_EQ(d.J_controlled, aqua::critically_damped_exponent * Eigen::MatrixXd::Identity(6, 6));
+}
+
+TEST(FloquetController, BadOptionsOrAWrongModelAreInputErrors) {
+  const aqua::VehicleParameters p = aqua::default_parameters();
+  const aqua::VehicleLinearization lin = damped_integrators();
+  const auto expect_input_error = [&](const aqua::VehicleLinearization& model,
+                                      const aqua::FloquetControllerOptions& o,
+                                      const std::string& field) {
+    try {
+      aqua::FloquetController c(p, model, o);
+      FAIL() << "accepted bad " << field;
+    } catch (const floquet::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  aqua::FloquetControllerOptions o;
+  o.gains.phases = -1;
+  expect_input_error(lin, o, "gains.phases");
+  o = {};
+  o.gains.harmonics = -2;
+  expect_input_error(lin, o, "gains.harmonics");
+  o = {};
+  o.gains.exponents.assign(6, {std::nan(""), 0.0});
+  expect_input_error(lin, o, "gains.exponents[0]");
+  o = {};
+  o.gains.modes = {0, 1, -3};
+  expect_input_error(lin, o, "gains.modes[2]");
+  o = {};
+  o.gains.exponents.assign(5, {-1.0, 0.0});  // six inputs need six exponents
+  EXPECT_THROW(aqua::FloquetController(p, lin, o), floquet::InputError);
+
+  aqua::VehicleLinearization small = lin;
+  small.model.A = floquet::PeriodicMatrix::constant(0.5, Eigen::MatrixXd::Zero(3, 3));
+  small.model.B = floquet::PeriodicMatrix::constant(0.5, Eigen::MatrixXd::Zero(3, 1));
+  expect_input_error(small, {}, "linearization");
+  // Without six zero exponents there are no integrator modes to default to.
+  aqua::VehicleLinearization stable = lin;
+  stable.model.A = floquet::PeriodicMatrix::constant(0.5, -Eigen::MatrixXd::Identity(12, 12));
+  expect_input_error(stable, {}, "modes");
+}
+
+// The ideal-force vehicle (no paddles): the surge step 0.3 → 0.5 m/s settles.
+TEST(FloquetControllerSwim, IdealForceSurgeStepSettles) {
+  const aqua::Maneuver m = surge_step(0.3, 0.5, 30.0);
+  aqua::ClosedLoopOptions o;
+  o.ideal_force = true;
+  const aqua::ClosedLoopResult r = aqua::run_closed_loop(parameters(), controller(), m, o);
+  ASSERT_EQ(r.status, floquet::Status::converged) << r.brief_report();
+  const double settling = surge_settling_time(r.simulation, m, parameters().gait.P0);
+  const double final_u = aqua::surge_speed(r.simulation.samples.back().x);
+  std::printf("ideal-force surge step: settling %.2f s, final u %.5f m/s, max |psi| %.2e rad\n",
+              settling, final_u, largest_abs_yaw(r.simulation));
+  RecordProperty("settling_time_s", std::to_string(settling));
+  // The loop's paddle phase is a clock at P0 from δ_corners: the table time is t mod P.
+  for (const aqua::ControlUpdate& u : r.updates) {
+    const double expected = std::fmod(u.input.t, controller().period());
+    const double difference = std::remainder(u.diagnostics.at(0) - expected, controller().period());
+    ASSERT_LT(std::abs(difference), 1e-9) << "t " << u.input.t;
+  }
+  EXPECT_GT(settling, 0.0);
+  EXPECT_NEAR(final_u, 0.5, 0.01);
+  EXPECT_LT(largest_abs_yaw(r.simulation), 0.1);
+}
+
+}  // namespace

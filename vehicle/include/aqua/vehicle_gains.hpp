@@ -1,0 +1,52 @@
+// The Floquet gain table of the straight swim (thesis §3.5.3, 3.53–3.54, and §4.1.4): modal pole
+// placement (floquet/pole_placement.hpp) on the linear model of vehicle_linearization.hpp, by
+// default on the thesis's choice of modes, η1–η6 of Table 4-1: the six integrator modes (zero
+// exponents: X, Y, Z, φ, θ, ψ), all moved to −1 1/s ("critically damped", §4.1.4).
+//
+//   const VehicleLinearization lin = linearize_straight_swim(parameters, swim_options, options);
+//   const floquet::PlacementResult gains = vehicle_gain_table(lin.model, {});
+//   // gains.gains: K_x(t_j) (6×12) at t_j = j P / N, closed loop A + B K_x (positive feedback)
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "floquet/model_file.hpp"
+#include "floquet/pole_placement.hpp"
+
+namespace aqua {
+
+// §4.1.4: every controlled mode real at −1 1/s (a 1 s time constant, no oscillation).
+inline constexpr double critically_damped_exponent = -1.0;
+
+struct VehicleGainOptions {
+  // Desired exponents of the controlled modes (1/s), real or in conjugate pairs, one per input.
+  // Empty: critically_damped_exponent for each of the six controlled modes.
+  std::vector<std::complex<double>> exponents;
+  // Modes to control (indices into floquet::FloquetFactors::blocks()). Empty: integrator_modes().
+  std::vector<int> modes;
+  int phases = 0;     // gain-table phase points; 0: automatic (PlacementOptions::grid)
+  int harmonics = 8;  // highest order of the K_x(t) harmonic fit (PlacementOptions::harmonics)
+
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
+};
+
+// The thesis's η1–η6 (Table 4-1): the six 1×1 blocks with the smallest |exponent|, each zero to
+// 1e-6 1/s, sorted. Throws NumericalError when the Floquet factors are not modal (a model with
+// PositionRows::exact has Jordan blocks in its zero exponents), InputError(source, "modes", …)
+// when there are not six zero exponents.
+std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source = "");
+
+// The placement request the options describe for this model (the defaults filled in).
+floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
+                                                    const VehicleGainOptions& options,
+                                                    const std::string& source = "");
+
+// place_exponents(model.A, model.B, vehicle_placement_request(...)). Throws InputError for
+// invalid options or a model without B, and as integrator_modes() and place_exponents().
+floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
+                                            const VehicleGainOptions& options,
+                                            const std::string& source = "");
+
+}  // namespace aqua

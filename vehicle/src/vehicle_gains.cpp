@@ -1,0 +1,74 @@
+#include "aqua/vehicle_gains.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "floquet/errors.hpp"
+#include "floquet/floquet_factors.hpp"
+#include "floquet/status.hpp"
+
+namespace aqua {
+
+bool VehicleGainOptions::is_valid(std::string* why) const {
+  floquet::OptionsCheck check(why);
+  for (std::size_t i = 0; i < exponents.size(); ++i)
+    check.require(std::isfinite(exponents[i].real()) && std::isfinite(exponents[i].imag()),
+                  "exponents[" + std::to_string(i) + "]", "must be finite");
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    check.require(modes[i] >= 0, "modes[" + std::to_string(i) + "]", "must be >= 0");
+  check.require(phases >= 0, "phases", "must be >= 0 (0: automatic)")
+      .require(harmonics >= 0, "harmonics", "must be >= 0");
+  return check.ok();
+}
+
+std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source) {
+  const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
+  if (!f.is_modal())
+    throw floquet::NumericalError(
+        "the Floquet factors are not modal (a defective monodromy; a model with the exact "
+        "position rows has Jordan blocks in its zero exponents): give the modes or use the "
+        "thesis position rows");
+  const std::vector<floquet::ModalBlock>& blocks = f.blocks();
+  std::vector<int> order(blocks.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Stable: equal |exponent| keep the blocks' own order, so the choice is deterministic.
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::abs(blocks[a].exponent) < std::abs(blocks[b].exponent);
+  });
+  std::vector<int> modes;
+  for (int k : order)
+    if (modes.size() < 6 && blocks[k].size == 1 && std::abs(blocks[k].exponent) < 1e-6)
+      modes.push_back(k);
+  if (modes.size() != 6)
+    throw floquet::InputError(source, "modes",
+                              "the model does not have six zero exponents (the thesis's "
+                              "integrator modes eta1-eta6): give the modes to control");
+  std::sort(modes.begin(), modes.end());
+  return modes;
+}
+
+floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
+                                                    const VehicleGainOptions& options,
+                                                    const std::string& source) {
+  floquet::require_valid(options);
+  if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
+  floquet::PlacementRequest request;
+  request.exponents = options.exponents;
+  request.modes = options.modes.empty() ? integrator_modes(model, source) : options.modes;
+  if (request.exponents.empty())
+    request.exponents.assign(request.modes.size(), {critically_damped_exponent, 0.0});
+  return request;
+}
+
+floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
+                                            const VehicleGainOptions& options,
+                                            const std::string& source) {
+  const floquet::PlacementRequest request = vehicle_placement_request(model, options, source);
+  floquet::PlacementOptions placement;
+  placement.grid = options.phases;
+  placement.harmonics = options.harmonics;
+  return floquet::place_exponents(model.A, *model.B, request, placement);
+}
+
+}  // namespace aqua

@@ -113,7 +113,8 @@ floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRate
   FloquetControllerSwim.ATableOffByHalfAPeriodMissesThePlacedDecay
   FloquetControllerSwim.GainIsTheTableAtTheMeasuredPhase
   FloquetControllerSwim.ForceIsTheTrimForcePlusTheGainTimesTheStateDeviation
-  FloquetControllerSwim.IdealForceSurgeStepSettles)
+  FloquetControllerSwim.IdealForceSurgeStepSettles
+  FloquetControllerSwim.OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
 target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})

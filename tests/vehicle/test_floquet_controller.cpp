@@ -244,6 +244,38 @@ TEST(FloquetControllerSwim, ForceIsTheTrimForcePlusTheGainTimesTheStateDeviation
   EXPECT_LT((c.update(in, 0.05, state) - expected_trim).norm(), 1e-15);
 }
 
+// x̃*(τ) against the orbit's own samples (integrated by the steady-state solver, independently
+// of the rates' harmonic series): the velocities about their mean, the positions and angles
+// about the mean motion from τ = 0. Without follow_orbit it is zero.
+TEST(FloquetControllerSwim, OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion) {
+  const aqua::FloquetController follow(parameters(), linearization(), controller().placement(),
+                                       true);
+  const std::vector<Eigen::VectorXd>& orbit = linearization().linearization.orbit;
+  const std::vector<double>& t = linearization().linearization.phase_times;
+  const double N = static_cast<double>(orbit.size()), P = follow.period();
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(12);
+  for (const Eigen::VectorXd& x : orbit)
+    mean += x / N;
+  const double delta = parameters().gait.delta_corners;
+  const Eigen::VectorXd x0 = follow.orbit_oscillation(delta);
+  double largest_velocity = 0.0, largest_position = 0.0;
+  Eigen::VectorXd rate = Eigen::VectorXd::Zero(6);
+  rate[0] = linearization().swim.mean_speed;  // X advances by the mean u (the attitude is small)
+  for (std::size_t i = 0; i < orbit.size(); ++i) {
+    const Eigen::VectorXd x = follow.orbit_oscillation(delta + 2.0 * pi * t[i] / P);
+    largest_velocity = std::max(largest_velocity,
+                                (x.head<6>() - (orbit[i] - mean).head<6>()).cwiseAbs().maxCoeff());
+    const Eigen::VectorXd moved = orbit[i].tail<6>() - orbit[0].tail<6>() - rate * t[i];
+    largest_position =
+        std::max(largest_position, (x.tail<6>() - x0.tail<6>() - moved).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(largest_velocity, 1e-10);
+  EXPECT_LT(largest_position, 1e-5);  // measured 1.2e-6
+  EXPECT_EQ(controller().orbit_oscillation(1.0).norm(), 0.0);
+  std::printf("orbit oscillation: velocities %.2e, positions %.2e\n", largest_velocity,
+              largest_position);
+}
+
 // A stand-in for the straight-swim model with a hand-computable placement: per axis
 // ν' = −ν + f, η' = ν (exponents −1 and 0), constant, period 0.5 s.
 aqua::VehicleLinearization damped_integrators() {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "aqua/body.hpp"
 #include "aqua/controllers/pid.hpp"
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
@@ -29,6 +30,32 @@ floquet::PlacementResult placed(const VehicleLinearization& linearization,
   return vehicle_gain_table(linearization.model, options.gains);
 }
 
+// x̃*(τ): the orbit's velocities minus their mean; for the positions and angles the zero-mean
+// integral of their rates (2.3) minus the mean rate, term by term on the samples' trigonometric
+// interpolant (the positions drift, X by U P per period, so their samples are not periodic).
+floquet::PeriodicMatrix orbit_oscillation_of(const VehicleLinearization& linearization) {
+  const std::vector<Eigen::VectorXd>& orbit = linearization.linearization.orbit;
+  const double P = linearization.model.period;
+  if (orbit.empty() || orbit.front().size() != state_count)
+    throw floquet::InputError("", "linearization", "has no orbit samples of the 12 states");
+  std::vector<Eigen::MatrixXd> rates;
+  for (const Eigen::VectorXd& x : orbit) {
+    Eigen::VectorXd r(state_count);
+    r.head<6>() = x.head<6>();
+    r.tail<6>() = kinematics(x.tail<6>(), x.head<6>());
+    rates.push_back(r);
+  }
+  const floquet::PeriodicMatrix series = floquet::PeriodicMatrix::sampled(P, rates);
+  std::vector<floquet::Harmonic> terms = series.harmonics();
+  for (floquet::Harmonic& h : terms) {
+    const double w = h.order * 2.0 * floquet::pi / P;
+    const Eigen::MatrixXd c = h.cos.bottomRows(6), sn = h.sin.bottomRows(6);
+    h.cos.bottomRows(6) = -sn / w;  // ∫ (c cos wt + s sin wt) = (c sin wt − s cos wt) / w
+    h.sin.bottomRows(6) = c / w;
+  }
+  return floquet::PeriodicMatrix::harmonic(P, Eigen::MatrixXd::Zero(state_count, 1), terms);
+}
+
 }  // namespace
 
 bool FloquetControllerOptions::is_valid(std::string* why) const {
@@ -38,11 +65,12 @@ bool FloquetControllerOptions::is_valid(std::string* why) const {
 FloquetController::FloquetController(const VehicleParameters& parameters,
                                      const VehicleLinearization& linearization,
                                      const FloquetControllerOptions& options)
-    : FloquetController(parameters, linearization, placed(linearization, options)) {}
+    : FloquetController(parameters, linearization, placed(linearization, options),
+                        options.follow_orbit) {}
 
 FloquetController::FloquetController(const VehicleParameters& parameters,
                                      const VehicleLinearization& linearization,
-                                     floquet::PlacementResult placement)
+                                     floquet::PlacementResult placement, bool follow_orbit)
     : placement_(std::move(placement)), reference_phase_(parameters.gait.delta_corners) {
   require_straight_swim_model(linearization);
   if (!placement_.is_usable())
@@ -53,6 +81,9 @@ FloquetController::FloquetController(const VehicleParameters& parameters,
     throw floquet::InputError("", "placement", "needs a 6x12 gain table of the linear model");
   interpolant_ = floquet::interpolate_gain_table(linearization.model.period, placement_.gains);
   trim_force_[0] = linearization.swim.surge_force;
+  orbit_ = follow_orbit ? orbit_oscillation_of(linearization)
+                        : floquet::PeriodicMatrix::constant(linearization.model.period,
+                                                            Eigen::MatrixXd::Zero(state_count, 1));
 }
 
 ControllerState FloquetController::initial_state(const ControllerInput& first) const {
@@ -91,7 +122,11 @@ Eigen::VectorXd FloquetController::state_deviation(const ControllerInput& input)
   Eigen::VectorXd x(state_count);
   x.head<6>() = input.nu - input.reference.velocity;
   x.tail<6>() = -position_error(input.reference.position, input.eta);
-  return x;
+  return x - orbit_oscillation(input.paddle_phase);
+}
+
+Eigen::VectorXd FloquetController::orbit_oscillation(double paddle_phase) const {
+  return orbit_(table_time(paddle_phase)).col(0);
 }
 
 }  // namespace aqua

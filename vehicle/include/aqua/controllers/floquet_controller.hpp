@@ -40,6 +40,11 @@ struct FloquetControllerOptions {
   // The placement: by default the six integrator modes η1–η6 at −1 1/s ("critically damped",
   // §4.1.4), the gain table's phase count chosen automatically, harmonics 8.
   VehicleGainOptions gains;
+  // Measure the deviation from the trimmed orbit's own oscillation about the reference as well:
+  // x − x_d − x̃*(τ), x̃* the orbit's periodic part (ν* minus its mean, the positions and angles
+  // its zero-mean integral), which the linear model's δx is taken from. false: x − x_d, the
+  // thesis's (3.47) with η_d = F⁻¹ x_d, which feeds the gait's own oscillation back.
+  bool follow_orbit = false;
 
   bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
@@ -54,7 +59,7 @@ class FloquetController final : public Controller {
   // The same with a placement already computed on linearization.model (e.g. by
   // vehicle_gain_table), so that one table can serve several controllers.
   FloquetController(const VehicleParameters& parameters, const VehicleLinearization& linearization,
-                    floquet::PlacementResult placement);
+                    floquet::PlacementResult placement, bool follow_orbit = false);
 
   std::string name() const override { return "floquet"; }
   ControllerState initial_state(const ControllerInput& first) const override;
@@ -66,8 +71,11 @@ class FloquetController final : public Controller {
   double table_time(double paddle_phase) const;
   // K_x(τ) (6×12): the table's trigonometric interpolant at the phase's table time.
   Eigen::MatrixXd gain(double paddle_phase) const;
-  // x − x_d (12) in the linear model's order, the angle errors wrapped to (−π, π].
+  // x − x_d (12) in the linear model's order, the angle errors wrapped to (−π, π]; with
+  // follow_orbit also minus x̃*(τ).
   Eigen::VectorXd state_deviation(const ControllerInput& input) const;
+  // x̃*(τ) (12), zero without follow_orbit.
+  Eigen::VectorXd orbit_oscillation(double paddle_phase) const;
 
   const Vector6& trim_force() const { return trim_force_; }
   double period() const { return interpolant_.period(); }
@@ -76,6 +84,7 @@ class FloquetController final : public Controller {
  private:
   floquet::PlacementResult placement_;
   floquet::PeriodicMatrix interpolant_;  // K̃(τ) from placement_.gains
+  floquet::PeriodicMatrix orbit_;        // x̃*(τ), 12×1 (zero without follow_orbit)
   Vector6 trim_force_ = Vector6::Zero();
   double reference_phase_ = 0.0;  // δ_corners: the paddle phase at τ = 0
 };

@@ -14,6 +14,7 @@ add_library(floquet_vehicle
   src/simulator.cpp
   src/allocation.cpp
   src/thrust_map.cpp
+  src/paddle_force_map.cpp
   src/validation.cpp
   src/straight_swim.cpp
   src/periodic_vehicle.cpp
@@ -26,4 +27,4 @@ add_library(floquet::vehicle ALIAS floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(floquet_vehicle
   PUBLIC floquet::periodic Eigen3::Eigen
-  PRIVATE floquet_warnings floquet::yaml floquet::linalg yaml-cpp Boost::headers)
+  PRIVATE floquet_warnings floquet::yaml floquet::linalg yaml-cpp Boost::headers Threads::Threads)

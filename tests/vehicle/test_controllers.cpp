@@ -172,3 +172,36 @@ TEST(ModelBasedController, MblOnTheIdealForceVehicleFollowsTheLinearErrorDynamic
 }
 
 }  // namespace
+
+namespace {
+
+// The full vehicle (paddles, reverse model on the force map) under PID and MBNL with the gains
+// retuned for this model: the surge step settles at 0.5 m/s with the heading held.
+TEST(ClosedLoop, SurgeStepThroughThePaddlesSettlesWithTheHeadingHeld) {
+  const aqua::VehicleParameters p;
+  const aqua::PaddleForceMap map(p);
+  const aqua::PidGains g = aqua::aqua_model_gains();
+  const aqua::PidController pid(g);
+  const aqua::ModelBasedController mbnl(p, g, aqua::ModelBasedForm::nonlinear);
+  for (const aqua::Controller* c :
+       {static_cast<const aqua::Controller*>(&pid), static_cast<const aqua::Controller*>(&mbnl)}) {
+    aqua::ClosedLoopOptions o;
+    o.simulation.output_interval = 0.05;
+    const aqua::ClosedLoopResult r =
+        aqua::run_closed_loop(p, map, *c, surge_step(0.3, 0.5, 30.0), o);
+    double mean = 0.0, psi_max = 0.0;
+    int n = 0;
+    for (const aqua::TrajectorySample& s : r.simulation.samples) {
+      psi_max = std::max(psi_max, std::abs(s.x[aqua::state_index::yaw]));
+      if (s.t >= 25.0) mean += aqua::surge_speed(s.x), ++n;
+    }
+    mean /= n;
+    std::printf("%s: %s; mean u over [25, 30] s %.4f m/s, max |psi| %.3g rad\n", c->name().c_str(),
+                r.brief_report().c_str(), mean, psi_max);
+    EXPECT_NEAR(mean, 0.5, 0.01) << c->name();
+    EXPECT_LT(psi_max, 0.1) << c->name();
+    EXPECT_EQ(r.updates.size(), 600u);  // at 0, 0.05, …, 29.95 s
+  }
+}
+
+}  // namespace

@@ -211,6 +211,36 @@ ReverseSolution reverse_model(const VehicleParameters& parameters, const ThrustM
   });
 }
 
+ReverseSolution reverse_model(const VehicleParameters& parameters, const PaddleForceMap& map,
+                              const Vector6& force, double surge_speed) {
+  if (!std::isfinite(surge_speed)) throw floquet::InputError("", "speed", "must be finite (m/s)");
+  ReverseSolution out;
+  out.allocation = allocate_forces(parameters, force);
+  for (int i = 0; i < paddle_count; ++i) {
+    const Eigen::Vector2d f(out.allocation.paddle_forces[i], out.allocation.paddle_forces[6 + i]);
+    const PaddleForceSolution s = map.solve(f, surge_speed);
+    PaddleMotion& m = out.paddles[i];
+    m.thrust = f.norm();
+    m.offset = s.offset;
+    m.axial_speed = surge_speed * std::sin(s.offset);
+    m.amplitude = s.amplitude;
+    m.period = map.period();
+    m.mass_flow_rate = mass_flow_rate(parameters.paddle, parameters.rho, m.amplitude, m.period);
+    m.in_fit_range = true;
+    m.status = s.reached ? PaddleMotionStatus::optimal : PaddleMotionStatus::at_limit;
+    if (!s.reached) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer,
+                    "%.4g N requested, %.4g N is the closest the paddle produces at %.4g m/s",
+                    f.norm(), s.achieved.norm(), surge_speed);
+      m.reason = buffer;
+      out.warn(std::string("paddle ") + paddle_names[i] + ": " + m.reason,
+               floquet::Status::not_converged);
+    }
+  }
+  return out;
+}
+
 std::string ReverseSolution::brief_report() const {
   int optimal = 0;
   for (const PaddleMotion& m : paddles)

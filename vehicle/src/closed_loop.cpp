@@ -25,28 +25,11 @@ bool ClosedLoopOptions::is_valid(std::string* why) const {
 
 namespace {
 
-// The largest period-mean thrust the paddle reaches at period P and axial speed u within the
-// amplitude limit, and the amplitude giving it (bisection on the thrust the map can invert).
-std::pair<double, double> saturated_thrust(const ThrustMap& map, double thrust, double P,
-                                           double u) {
-  double low = 0.0, high = thrust, amplitude = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    const double mid = 0.5 * (low + high);
-    if (const std::optional<double> A = map.amplitude_for(mid, P, u)) {
-      low = mid;
-      amplitude = *A;
-    } else {
-      high = mid;
-    }
-  }
-  return {low, amplitude};
-}
-
 // The loop between the simulator and the controller: the controller's state, the paddle phase
 // as the simulator continues it, and the log of updates.
 class ControlLoop {
  public:
-  ControlLoop(const VehicleParameters& parameters, const ThrustMap* map,
+  ControlLoop(const VehicleParameters& parameters, const PaddleForceMap* map,
               const Controller& controller, const Maneuver& maneuver,
               const ClosedLoopOptions& options)
       : parameters_(parameters),
@@ -64,8 +47,8 @@ class ControlLoop {
   Gait command(double t, const VehicleState& x) {
     ControlUpdate& u = control(t, x);
     const double speed = surge_speed(x);
-    ReverseSolution reverse = reverse_model(parameters_, *map_, u.force, speed);
-    saturate(reverse, speed, u);
+    const ReverseSolution reverse = reverse_model(parameters_, *map_, u.force, speed);
+    note_shortfall(reverse, u);
     u.gait = reverse.gait(parameters_);
     continue_phase(t, u.gait[0]);
     return u.gait;
@@ -120,24 +103,14 @@ class ControlLoop {
     phase_start_ = t;
   }
 
-  // A paddle asked for more than it can give gets its largest thrust at the period the reverse
-  // model chose (instead of the fallback to (A0, P0), which would cut the thrust exactly when
-  // more is asked for); the update is marked as not realised.
-  void saturate(ReverseSolution& reverse, double speed, ControlUpdate& u) {
-    const double seen = 1.0 - parameters_.paddle.wake_fraction;
-    for (int i = 0; i < paddle_count; ++i) {
-      PaddleMotion& m = reverse.paddles[i];
-      if (m.status != PaddleMotionStatus::fallback) continue;
-      m.period = parameters_.gait.P0;
-      m.amplitude =
-          saturated_thrust(*map_, m.thrust, m.period, seen * speed * std::sin(m.offset)).second;
-      m.status = PaddleMotionStatus::at_limit;
-      if (u.realised && unrealised_ == 0)
-        first_shortfall_ = "first at t = " + floquet::format_number(u.input.t, 4) + " s: paddle " +
-                           paddle_names[i] + ": " + m.reason;
-      if (u.realised) ++unrealised_;
-      u.realised = false;
-    }
+  // A force beyond the paddles' reach is produced as closely as they can (the map's least
+  // squares); such updates are counted and the first is kept for the warning.
+  void note_shortfall(const ReverseSolution& reverse, ControlUpdate& u) {
+    if (reverse.status == floquet::Status::converged) return;
+    u.realised = false;
+    if (unrealised_++ == 0)
+      first_shortfall_ = "first at t = " + floquet::format_number(u.input.t, 4) + " s: " +
+                         (reverse.warnings.empty() ? std::string() : reverse.warnings.front());
   }
 
   void report_progress(double t) const {
@@ -148,7 +121,7 @@ class ControlLoop {
   }
 
   VehicleParameters parameters_;
-  const ThrustMap* map_;  // null in ideal-force mode
+  const PaddleForceMap* map_;  // null in ideal-force mode
   const Controller& controller_;
   const Maneuver& maneuver_;
   const ClosedLoopOptions& options_;
@@ -164,7 +137,7 @@ class ControlLoop {
 
 namespace {
 
-ClosedLoopResult run_loop(const VehicleParameters& parameters, const ThrustMap* map,
+ClosedLoopResult run_loop(const VehicleParameters& parameters, const PaddleForceMap* map,
                           const Controller& controller, const Maneuver& maneuver,
                           const ClosedLoopOptions& options) {
   floquet::require_valid(options);
@@ -192,14 +165,14 @@ ClosedLoopResult run_loop(const VehicleParameters& parameters, const ThrustMap* 
     result.warn("the paddles could not produce the commanded force at " +
                     std::to_string(loop.unrealised()) + " of " +
                     std::to_string(result.updates.size()) +
-                    " updates (saturated at their largest thrust), " + loop.first_shortfall(),
+                    " updates (they gave the closest force they could), " + loop.first_shortfall(),
                 floquet::Status::not_converged);
   return result;
 }
 
 }  // namespace
 
-ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const ThrustMap& map,
+ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const PaddleForceMap& map,
                                  const Controller& controller, const Maneuver& maneuver,
                                  const ClosedLoopOptions& options) {
   return run_loop(parameters, &map, controller, maneuver, options);

@@ -171,7 +171,11 @@ PaddleLoad PaddleModel::load(const Angles& angles, double angle_rate,
                              const PaddleFlow& flow) const {
   const double sl = angles.sin_offset, cl = angles.cos_offset;
   const double st = angles.sin_angle, ct = angles.cos_angle;
-  // Water velocity relative to the hip: inflow along −t̂ minus the hip's own velocity.
+  // Water velocity relative to the hip: inflow along −t̂ minus the hip's own velocity (in the
+  // thesis's flow model only its component along the thrust line t̂ = (sin λ, cos λ), 2.28).
+  Eigen::Vector2d hip = flow.hip_velocity;
+  if (options_.hip_flow == HipFlow::axial)
+    hip = (hip[0] * sl + hip[1] * cl) * Eigen::Vector2d(sl, cl);
   const LoadFrame frame{paddle_.CLmax,
                         paddle_.CDmax,
                         st,
@@ -180,8 +184,8 @@ PaddleLoad PaddleModel::load(const Angles& angles, double angle_rate,
                         -ct,
                         -ct,
                         st,
-                        -flow.inflow * sl - flow.hip_velocity[0],
-                        -flow.inflow * cl - flow.hip_velocity[1],
+                        -flow.inflow * sl - hip[0],
+                        -flow.inflow * cl - hip[1],
                         flow.body_pitch_rate + angle_rate};
   PaddleLoad out;
   LoadSum sum;

@@ -51,18 +51,29 @@ std::string SinglePaddleThrust::brief_report() const {
 SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, double amplitude,
                                         double period, double speed,
                                         const SinglePaddleOptions& options) {
+  if (!std::isfinite(speed)) throw floquet::InputError("", "speed", "must be finite (m/s)");
+  const double offset = floquet::pi / 2;  // any offset: the rig is symmetric about it
+  return single_paddle_steady_state(parameters, amplitude, period, offset,
+                                    {speed * std::sin(offset), speed * std::cos(offset)}, options);
+}
+
+SinglePaddleThrust single_paddle_steady_state(const VehicleParameters& parameters, double amplitude,
+                                              double period, double offset,
+                                              const Eigen::Vector2d& hip_velocity,
+                                              const SinglePaddleOptions& options) {
   if (!(std::isfinite(amplitude) && amplitude > 0.0))
     throw floquet::InputError("", "amplitude", "must be a positive full sweep (rad)");
   if (!(std::isfinite(period) && period > 0.0))
     throw floquet::InputError("", "period", "must be > 0 (s)");
-  if (!std::isfinite(speed)) throw floquet::InputError("", "speed", "must be finite (m/s)");
+  if (!std::isfinite(offset)) throw floquet::InputError("", "offset", "must be finite (rad)");
+  if (!hip_velocity.allFinite())
+    throw floquet::InputError("", "hip_velocity", "must be finite (m/s)");
   floquet::require_valid(options);
 
   const PaddleModel model(parameters.paddle, parameters.rho, options.model);
-  const double offset = floquet::pi / 2;  // any offset: the rig is symmetric about it
   Rig rig{model, offset, amplitude, 2.0 * floquet::pi / period, {}};
   rig.flow.inflow = model.inflow_velocity(period);
-  rig.flow.hip_velocity = {speed * std::sin(offset), speed * std::cos(offset)};
+  rig.flow.hip_velocity = hip_velocity;
 
   SinglePaddleThrust out;
   out.mass_flow_rate = mass_flow_rate(parameters.paddle, parameters.rho, amplitude, period);
@@ -128,6 +139,7 @@ SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, dou
     out.angle[k] = angles[k] - offset;
     thrust_sum += load.thrust;
     side_sum += load.side_force;
+    out.mean_force += load.force;
     out.max_thrust = std::max(out.max_thrust, load.thrust);
     out.min_thrust = std::min(out.min_thrust, load.thrust);
     out.max_motor_torque = std::max(out.max_motor_torque, std::abs(torque));
@@ -135,6 +147,7 @@ SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, dou
   }
   out.mean_thrust = thrust_sum / n;
   out.mean_side_force = side_sum / n;
+  out.mean_force /= n;
   const auto [lo, hi] = std::minmax_element(out.angle.begin(), out.angle.end());
   out.achieved_amplitude = *hi - *lo;
   return out;

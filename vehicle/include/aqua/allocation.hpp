@@ -11,6 +11,7 @@
 
 #include "aqua/body.hpp"
 #include "aqua/gait.hpp"
+#include "aqua/paddle_force_map.hpp"
 #include "aqua/params.hpp"
 #include "aqua/thrust_map.hpp"
 #include "floquet/status.hpp"
@@ -86,6 +87,16 @@ ReverseSolution reverse_model(const VehicleParameters& parameters, const Vector6
 // The reverse model that inverts the forward model (the map of its mean thrust): paddle i sees
 // (1 − w) U sin λ_i along its thrust line (w the wake fraction, as in the simulator).
 ReverseSolution reverse_model(const VehicleParameters& parameters, const ThrustMap& map,
+                              const Vector6& force, double surge_speed);
+
+// The reverse model that inverts the forward model's mean force VECTOR (PaddleForceMap, with the
+// cross-flow a paddle meets when its offset is not 90°): after the allocation (2.25)–(2.26) each
+// paddle's (f_x, f_z) is produced by the (A, λ) that the map says gives it at surge speed U, at
+// the map's period (P0: the thesis's large W_P, §4.1.4). λ is then not atan2(f_x, f_z) (2.27):
+// at speed most of a heave or pitch force comes from the paddle's incidence to the stream.
+// status not_converged, with a warning per paddle, when a force is beyond reach (the paddle then
+// gives the closest force it can).
+ReverseSolution reverse_model(const VehicleParameters& parameters, const PaddleForceMap& map,
                               const Vector6& force, double surge_speed);
 
 }  // namespace aqua

@@ -5,7 +5,7 @@
 // next update. In ideal-force mode f is applied straight to the body instead (for debugging a
 // controller without the paddles' periodic thrust).
 //
-//   ThrustMap map(parameters);
+//   PaddleForceMap map(parameters);  // ~2 s; share it between runs
 //   PidController pid(thesis_simulation_gains());
 //   ClosedLoopResult r = run_closed_loop(parameters, map, pid, make_maneuver("surge-step", p));
 #pragma once
@@ -17,8 +17,8 @@
 #include "aqua/allocation.hpp"
 #include "aqua/controllers/controller.hpp"
 #include "aqua/maneuvers.hpp"
+#include "aqua/paddle_force_map.hpp"
 #include "aqua/simulator.hpp"
-#include "aqua/thrust_map.hpp"
 #include "floquet/status.hpp"
 
 namespace aqua {
@@ -27,7 +27,8 @@ struct ClosedLoopOptions {
   double duration = 0.0;          // (s); 0: the maneuver's own
   double update_interval = 0.05;  // control update period (s), §4.1
   // W_P / W_A in (2.30): large, so the reverse model keeps the paddle period at P0 (§4.1.4; the
-  // Floquet controller's gain table is valid at that period only).
+  // Floquet controller's gain table is valid at that period only). The force map works at its
+  // own fixed period (P0), so this weight matters only to a period-varying reverse model.
   double period_weight_ratio = 1e6;
   bool ideal_force = false;  // f applied straight to the body (ForceSchedule), no paddles
   // The simulator's settings; its duration and current are replaced by the run's.
@@ -41,7 +42,7 @@ struct ControlUpdate {
   ControllerInput input;            // t, measured state, paddle phase, reference
   Vector6 force = Vector6::Zero();  // f the controller commanded (N, N m)
   Gait gait{};                      // the reverse model's commands (idle gait in ideal-force mode)
-  bool realised = true;             // false when the reverse model fell back on some paddle
+  bool realised = true;             // false when some paddle could not produce its force
   std::vector<double> diagnostics;  // the controller's diagnostics() at this update
 };
 
@@ -51,16 +52,15 @@ struct ClosedLoopResult : floquet::Outcome {
   std::vector<std::string> diagnostic_names;
   SimulationResult simulation;  // samples every simulation.output_interval
   std::vector<ControlUpdate> updates;
-  // status: converged; not_converged with a warning when the reverse model could not realise the
-  // commanded force at some updates ("reverse model fell back at 12 of 600 updates, first at
-  // t = 1.35 s: paddle FL: ...").
+  // status: converged; not_converged with a warning when the paddles could not produce the
+  // commanded force at some updates ("... at 12 of 601 updates ..., first at t = 1.35 s: ...").
   // "converged: pid on surge-step, 30 s, 600 updates, final u 0.5003 m/s"
   std::string brief_report() const;
 };
 
 // Throws floquet::InputError for bad options, NumericalError when the simulation or a controller
 // fails.
-ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const ThrustMap& map,
+ClosedLoopResult run_closed_loop(const VehicleParameters& parameters, const PaddleForceMap& map,
                                  const Controller& controller, const Maneuver& maneuver,
                                  const ClosedLoopOptions& options = {});
 

@@ -22,6 +22,16 @@ enum class PaddleQuadrature {
   gauss_legendre  // the rigid part by Gauss–Legendre quadrature, the flexible strips kept
 };
 
+// How the hip's motion through the water enters the paddle's flow.
+enum class HipFlow {
+  // The whole hip velocity (body velocity + ω × r): a paddle whose offset is not along the
+  // stream meets a cross-flow and works as a fin (lift normal to its thrust line).
+  full,
+  // The thesis's model (§2.2, 2.28): only the hip velocity's component along the thrust line
+  // t̂(λ) (the "u" in v_in − u); the paddle sees no cross-flow.
+  axial
+};
+
 struct PaddleModelOptions {
   PaddleQuadrature quadrature = PaddleQuadrature::elements;
   int gauss_points = 6;  // nodes on the rigid part in gauss_legendre mode (converged by 5)
@@ -29,6 +39,7 @@ struct PaddleModelOptions {
   // the first pass's loads (the default; the bending is < 0.5°, a third pass changes the thrust
   // by < 1e-6 relative); …
   int flexible_passes = 2;
+  HipFlow hip_flow = HipFlow::full;
 
   bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "aqua/paddle.hpp"
 #include "aqua/params.hpp"
 #include "floquet/status.hpp"
@@ -29,13 +31,14 @@ struct SinglePaddleOptions {
 
 // status: converged (a shooting that does not converge throws floquet::NumericalError).
 struct SinglePaddleThrust : floquet::Outcome {
-  double mean_thrust = 0.0;                   // time average over one period at steady state (N)
-  double mean_side_force = 0.0;               // (N), 0 for a symmetric stroke
-  double max_thrust = 0.0, min_thrust = 0.0;  // instantaneous extremes (N)
-  double achieved_amplitude = 0.0;            // actual full sweep (rad); the command under `ideal`
-  double max_motor_torque = 0.0;              // (N m)
-  double max_tip_deflection = 0.0;            // (rad)
-  double mass_flow_rate = 0.0;  // ρ A_f v_in of (2.19)–(2.20) at the commanded A, P (kg/s)
+  double mean_thrust = 0.0;      // time average over one period at steady state (N)
+  double mean_side_force = 0.0;  // (N), 0 for a symmetric stroke
+  Eigen::Vector2d mean_force = Eigen::Vector2d::Zero();  // (F_x, F_z) on the body, mean (N)
+  double max_thrust = 0.0, min_thrust = 0.0;             // instantaneous extremes (N)
+  double achieved_amplitude = 0.0;  // actual full sweep (rad); the command under `ideal`
+  double max_motor_torque = 0.0;    // (N m)
+  double max_tip_deflection = 0.0;  // (rad)
+  double mass_flow_rate = 0.0;      // ρ A_f v_in of (2.19)–(2.20) at the commanded A, P (kg/s)
   int shooting_iterations = 0;
   std::vector<double> time;    // one steady period, samples_per_period points from 0 (s)
   std::vector<double> thrust;  // instantaneous thrust (N)
@@ -51,5 +54,15 @@ struct SinglePaddleThrust : floquet::Outcome {
 SinglePaddleThrust single_paddle_thrust(const VehicleParameters& parameters, double amplitude,
                                         double period, double speed,
                                         const SinglePaddleOptions& options = {});
+
+// The general rig: γ_d = offset + (A/2) sin(2πt/P) with the hip moving through the water at
+// `hip_velocity` (body x, z components, m/s). With the hip velocity not along the thrust line
+// t̂(λ) = (sin λ, cos λ) the paddle also meets a cross-flow and its mean force has a component
+// normal to t̂ (a hydrofoil's lift); mean_force holds both components. single_paddle_thrust is
+// this rig at λ = 90° with the hip moving along t̂.
+SinglePaddleThrust single_paddle_steady_state(const VehicleParameters& parameters, double amplitude,
+                                              double period, double offset,
+                                              const Eigen::Vector2d& hip_velocity,
+                                              const SinglePaddleOptions& options = {});
 
 }  // namespace aqua

@@ -42,6 +42,15 @@ PidGains thesis_simulation_gains() {
   return g;
 }
 
+PidGains aqua_model_gains() {
+  PidGains g = thesis_simulation_gains();
+  const Vector6 scale = (Vector6() << 1.0, 0.05, 0.02, 0.2, 0.2, 0.2).finished();
+  g.Kd = g.Kd.cwiseProduct(scale);
+  g.Kp = g.Kp.cwiseProduct(scale);
+  g.KI = g.KI.cwiseProduct(scale);
+  return g;
+}
+
 PidGains thesis_experiment_gains() {
   PidGains g;
   g.Kd << 0, 0, 0, 3, 3, 0.5;

@@ -24,6 +24,14 @@ struct PidGains {
 // Table 4-2 (simulation): Kd (12, 12, 12, 1, 1, 0.35), Kp (12, 12, 12, 4, 6, 0.35),
 // KI (1, 1, 6, 0.5, 1, 0.35) in x, y, z, roll, pitch, yaw.
 PidGains thesis_simulation_gains();
+// Table 4-2 retuned for this project's vehicle model (the default of the controllers): x as in
+// Table 4-2, y × 0.05, z × 0.02, roll, pitch and yaw × 0.2 (each DOF's K_d, K_p and K_I scaled
+// together). Through the paddles our model's attitude responds weakly and with a lag to a moment
+// command (the paddles are also fins in the stream, docs/aqua-model.md §4.3), and Table 4-2's
+// gains make the closed loop unstable: measured on the surge step from a perturbed start
+// (φ, θ, ψ, Y, Z = 0.05), the attitude reaches 12 rad with Table 4-2 and stays within 0.05 rad,
+// settling to 0.024 rad, with these (docs/controllers.md §PID gains).
+PidGains aqua_model_gains();
 // Table 4-5 (experiment): roll, pitch, yaw Kd (3, 3, 0.5), Kp (5, 6, 0.5); the translational
 // degrees of freedom uncontrolled and no integral gain (§4.4: they could not be used on the robot).
 PidGains thesis_experiment_gains();

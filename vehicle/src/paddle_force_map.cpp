@@ -1,0 +1,245 @@
+#include "aqua/paddle_force_map.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "floquet/constants.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/status.hpp"
+
+namespace aqua {
+
+bool PaddleForceMapOptions::is_valid(std::string* why) const {
+  return floquet::OptionsCheck(why)
+      .require(amplitude_nodes >= 4, "amplitude_nodes", "must be at least 4")
+      .require(offset_nodes >= 8, "offset_nodes", "must be at least 8")
+      .require(speed_nodes >= 4, "speed_nodes", "must be at least 4")
+      .require(std::isfinite(amplitude_min) && amplitude_min > 0.0, "amplitude_min",
+               "must be > 0 (rad)")
+      .require(std::isfinite(speed_min) && std::isfinite(speed_max) && speed_min < speed_max,
+               "speed_min", "must be finite and below speed_max (m/s)")
+      .require(std::isfinite(period) && period >= 0.0, "period", "must be >= 0 (s; 0: P0)")
+      .require(threads >= 0, "threads", "must be >= 0")
+      .nested(paddle, "paddle")
+      .ok();
+}
+
+namespace {
+
+// Up to four (node, weight) pairs of a uniform Catmull–Rom cubic at s (in node units); the
+// missing neighbours past an end are linear extrapolations, folded into the end nodes' weights.
+struct Stencil {
+  std::array<int, 4> node{};
+  std::array<double, 4> weight{};
+};
+
+std::array<double, 4> catmull_rom(double t) {
+  const double t2 = t * t, t3 = t2 * t;
+  return {0.5 * (-t3 + 2 * t2 - t), 0.5 * (3 * t3 - 5 * t2 + 2), 0.5 * (-3 * t3 + 4 * t2 + t),
+          0.5 * (t3 - t2)};
+}
+
+Stencil clamped_stencil(double s, int n) {
+  s = std::clamp(s, 0.0, static_cast<double>(n - 1));
+  const int i = std::min(static_cast<int>(std::floor(s)), n - 2);
+  const std::array<double, 4> w = catmull_rom(s - i);
+  Stencil st;
+  for (int k = 0; k < 4; ++k)
+    st.node[k] = i - 1 + k, st.weight[k] = w[k];
+  if (st.node[0] < 0) {  // v₋₁ = 2 v₀ − v₁
+    st.node[0] = 0, st.weight[1] += 2 * w[0], st.weight[2] -= w[0], st.weight[0] = 0.0;
+    st.node[0] = st.node[1];
+  }
+  if (st.node[3] > n - 1) {  // v_n = 2 v_{n−1} − v_{n−2}
+    st.weight[2] += 2 * w[3], st.weight[1] -= w[3], st.weight[3] = 0.0;
+    st.node[3] = st.node[2];
+  }
+  return st;
+}
+
+Stencil periodic_stencil(double s, int n) {
+  const double base = std::floor(s);
+  const std::array<double, 4> w = catmull_rom(s - base);
+  Stencil st;
+  const int i = static_cast<int>(base);
+  for (int k = 0; k < 4; ++k)
+    st.node[k] = ((i - 1 + k) % n + n) % n, st.weight[k] = w[k];
+  return st;
+}
+
+double wrapped(double angle) {
+  double a = std::remainder(angle, 2.0 * floquet::pi);
+  if (a <= -floquet::pi) a += 2.0 * floquet::pi;
+  return a;
+}
+
+}  // namespace
+
+PaddleForceMap::PaddleForceMap(const VehicleParameters& parameters,
+                               const PaddleForceMapOptions& options) {
+  floquet::require_valid(options);
+  n_amplitude_ = options.amplitude_nodes, n_offset_ = options.offset_nodes;
+  n_speed_ = options.speed_nodes;
+  amplitude_min_ = options.amplitude_min, amplitude_max_ = parameters.limits.amplitude_max;
+  speed_min_ = options.speed_min, speed_max_ = options.speed_max;
+  period_ = options.period > 0.0 ? options.period : parameters.gait.P0;
+  preferred_amplitude_ = parameters.gait.A0;
+  if (amplitude_min_ >= amplitude_max_)
+    throw floquet::InputError("", "amplitude_min", "must be below the amplitude limit");
+  forces_.assign(static_cast<std::size_t>(n_amplitude_) * n_offset_ * n_speed_,
+                 Eigen::Vector2d::Zero());
+  const double seen = 1.0 - parameters.paddle.wake_fraction;
+  const auto compute = [&](std::size_t index) {
+    const int k_a = static_cast<int>(index % n_amplitude_);
+    const int k_o = static_cast<int>((index / n_amplitude_) % n_offset_);
+    const int k_u = static_cast<int>(index / (static_cast<std::size_t>(n_amplitude_) * n_offset_));
+    const double A = amplitude_min_ + (amplitude_max_ - amplitude_min_) * k_a / (n_amplitude_ - 1);
+    const double lambda = 2.0 * floquet::pi * k_o / n_offset_;
+    const double U = speed_min_ + (speed_max_ - speed_min_) * k_u / (n_speed_ - 1);
+    forces_[index] =
+        single_paddle_steady_state(parameters, A, period_, lambda, {seen * U, 0.0}, options.paddle)
+            .mean_force;
+  };
+  // Each node is independent: any split over threads gives the same table.
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned count = options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware;
+  std::vector<std::exception_ptr> failures(count);
+  std::vector<std::thread> workers;
+  for (unsigned w = 0; w < count; ++w)
+    workers.emplace_back([&, w] {
+      try {
+        for (std::size_t i = w; i < forces_.size(); i += count)
+          compute(i);
+      } catch (...) {
+        failures[w] = std::current_exception();
+      }
+    });
+  for (std::thread& t : workers)
+    t.join();
+  for (const std::exception_ptr& e : failures)
+    if (e) std::rethrow_exception(e);
+}
+
+Eigen::Vector2d PaddleForceMap::node(int k_amplitude, int k_offset, int k_speed) const {
+  return forces_[(static_cast<std::size_t>(k_speed) * n_offset_ + k_offset) * n_amplitude_ +
+                 k_amplitude];
+}
+
+Eigen::Vector2d PaddleForceMap::mean_force(double amplitude, double offset,
+                                           double forward_speed) const {
+  const Stencil a = clamped_stencil(
+      (amplitude - amplitude_min_) / (amplitude_max_ - amplitude_min_) * (n_amplitude_ - 1),
+      n_amplitude_);
+  const Stencil o = periodic_stencil(offset / (2.0 * floquet::pi) * n_offset_, n_offset_);
+  const Stencil u = clamped_stencil(
+      (forward_speed - speed_min_) / (speed_max_ - speed_min_) * (n_speed_ - 1), n_speed_);
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double wij = u.weight[i] * o.weight[j];
+      if (wij == 0.0) continue;
+      for (int k = 0; k < 4; ++k)
+        if (a.weight[k] != 0.0) f += wij * a.weight[k] * node(a.node[k], o.node[j], u.node[i]);
+    }
+  return f;
+}
+
+PaddleForceSolution PaddleForceMap::refine(const Eigen::Vector2d& force, double speed,
+                                           double amplitude, double offset, double ceiling) const {
+  // Levenberg–Marquardt on r(A, λ) = F(A, λ, U) − force, A kept within its limits.
+  const auto residual = [&](double A, double l) -> Eigen::Vector2d {
+    return mean_force(A, l, speed) - force;
+  };
+  Eigen::Vector2d r = residual(amplitude, offset);
+  double mu = 1e-3;
+  for (int iteration = 0; iteration < 60 && r.norm() > 1e-9; ++iteration) {
+    const double h = 1e-6;
+    Eigen::Matrix2d J;
+    J.col(0) = (residual(amplitude + h, offset) - residual(amplitude - h, offset)) / (2 * h);
+    J.col(1) = (residual(amplitude, offset + h) - residual(amplitude, offset - h)) / (2 * h);
+    const Eigen::Matrix2d N = J.transpose() * J;
+    const Eigen::Vector2d step =
+        -(N + mu * Eigen::Matrix2d(N.diagonal().asDiagonal()) + 1e-12 * Eigen::Matrix2d::Identity())
+             .ldlt()
+             .solve(J.transpose() * r);
+    const double A = std::clamp(amplitude + step[0], amplitude_min_, ceiling);
+    const double l = offset + std::clamp(step[1], -0.3, 0.3);
+    const Eigen::Vector2d trial = residual(A, l);
+    if (trial.norm() < r.norm()) {
+      amplitude = A, offset = l, r = trial, mu = std::max(mu * 0.3, 1e-9);
+    } else {
+      mu *= 10.0;
+      if (mu > 1e8) break;
+    }
+  }
+  PaddleForceSolution s;
+  s.amplitude = amplitude;
+  s.offset = wrapped(offset);
+  s.achieved = r + force;
+  s.residual = r.norm();
+  // Within the table's own accuracy (~1e-2 N between nodes, measured): closer is not more real.
+  s.reached = s.residual <= 1e-3 * (1.0 + force.norm());
+  return s;
+}
+
+double PaddleForceMap::peak_amplitude(double forward_speed) const {
+  // The thrust at the cruise offset stops growing with the sweep at A_peak (beyond it the blade
+  // stalls): solutions past it would ask for a wildly different stroke for the same force, and
+  // jumping between the two branches from one update to the next unsettles the vehicle.
+  const int n = 64;
+  double best = -1e300, peak = amplitude_max_;
+  for (int k = 0; k <= n; ++k) {
+    const double A = amplitude_min_ + (amplitude_max_ - amplitude_min_) * k / n;
+    const double thrust = mean_force(A, 0.5 * floquet::pi, forward_speed)[0];
+    if (thrust > best) best = thrust, peak = A;
+  }
+  return peak;
+}
+
+PaddleForceSolution PaddleForceMap::solve(const Eigen::Vector2d& force,
+                                          double forward_speed) const {
+  if (!force.allFinite()) throw floquet::InputError("", "force", "must be finite (N)");
+  if (!std::isfinite(forward_speed)) throw floquet::InputError("", "speed", "must be finite");
+  // Several (A, λ) can give the same mean force (e.g. more sweep with more incidence). Starts:
+  // the offset closest to the request (2° scan) and the cruise offset at every amplitude node, and
+  // the thesis's reading (λ along the force). Among the solutions that reach the force the one
+  // nearest the preferred amplitude A0 wins, which is (2.30) at the fixed period; else the closest
+  // force.
+  const double axial = std::atan2(force[0], force[1]);
+  const double ceiling = peak_amplitude(forward_speed);
+  const int scan_offsets = 180;
+  std::vector<PaddleForceSolution> candidates;
+  double best_axial = 1e300, a_axial = amplitude_min_;
+  for (int k = 0; k < n_amplitude_; ++k) {
+    const double A = amplitude_min_ + (amplitude_max_ - amplitude_min_) * k / (n_amplitude_ - 1);
+    if (A > ceiling) break;
+    // At speed the force turns fast with λ (~6 N/rad per paddle at 0.5 m/s): scan it finely
+    // (every 2°), and also start from the cruise offset.
+    double best = 1e300, l_best = 0.0;
+    for (int j = 0; j < scan_offsets; ++j) {
+      const double l = 2.0 * floquet::pi * j / scan_offsets;
+      const double d = (mean_force(A, l, forward_speed) - force).squaredNorm();
+      if (d < best) best = d, l_best = l;
+    }
+    candidates.push_back(refine(force, forward_speed, A, l_best, ceiling));
+    candidates.push_back(refine(force, forward_speed, A, 0.5 * floquet::pi, ceiling));
+    const double d = (mean_force(A, axial, forward_speed) - force).squaredNorm();
+    if (d < best_axial) best_axial = d, a_axial = A;
+  }
+  candidates.push_back(refine(force, forward_speed, a_axial, axial, ceiling));
+  const auto better = [&](const PaddleForceSolution& a, const PaddleForceSolution& b) {
+    if (a.reached != b.reached) return a.reached;
+    if (!a.reached) return a.residual < b.residual;
+    return std::abs(a.amplitude - preferred_amplitude_) <
+           std::abs(b.amplitude - preferred_amplitude_);
+  };
+  PaddleForceSolution chosen = candidates.front();
+  for (const PaddleForceSolution& c : candidates)
+    if (better(c, chosen)) chosen = c;
+  return chosen;
+}
+
+}  // namespace aqua

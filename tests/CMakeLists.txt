@@ -115,7 +115,9 @@ floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRate
   FloquetControllerSwim.GainIsTheTableAtTheMeasuredPhase
   FloquetControllerSwim.ForceIsTheTrimForcePlusTheGainTimesTheStateDeviation
   FloquetControllerSwim.IdealForceSurgeStepSettles
-  FloquetControllerSwim.OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion)
+  FloquetControllerSwim.OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion
+  FloquetControllerSwim.FullVehicleSurgeStepSettles
+  FloquetControllerSwim.AxisTargetsGoToTheModesOfTheirAxes)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
 target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})

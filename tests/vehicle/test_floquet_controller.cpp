@@ -9,6 +9,7 @@
 
 #include "aqua/closed_loop.hpp"
 #include "aqua/controllers/floquet_controller.hpp"
+#include "aqua/paddle_force_map.hpp"
 #include "aqua/vehicle_gains.hpp"
 #include "aqua/vehicle_linearization.hpp"
 #include "aqua/vehicle_state.hpp"
@@ -298,6 +299,7 @@ TEST(FloquetController, PlacesTheIntegratorModesOfAnLtiStandInByHand) {
   const aqua::VehicleLinearization lin = damped_integrators();
   const std::vector<int> modes = aqua::integrator_modes(lin.model);
   EXPECT_EQ(modes, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(aqua::integrator_mode_axes(lin.model), (std::vector<int>{0, 1, 2, 3, 4, 5}));
   aqua::FloquetControllerOptions o;
   o.gains.exponents.assign(6, {-2.0, 0.0});
   const aqua::FloquetController c(aqua::default_parameters(), lin, o);
@@ -371,6 +373,46 @@ TEST(FloquetControllerSwim, IdealForceSurgeStepSettles) {
   EXPECT_GT(settling, 0.0);
   EXPECT_NEAR(final_u, 0.5, 0.01);
   EXPECT_LT(largest_abs_yaw(r.simulation), 0.1);
+}
+
+// The thesis's surge step on the full vehicle (paddles, reverse model on the force map, period
+// P0) with the paddle-loop targets: settles, keeps its heading, ends at 0.5 m/s (the last
+// period's mean u).
+TEST(FloquetControllerSwim, FullVehicleSurgeStepSettles) {
+  const aqua::PaddleForceMap map(parameters());
+  const aqua::FloquetController c(parameters(), linearization(), aqua::paddle_loop_options());
+  const aqua::Maneuver m = surge_step(0.3, 0.5, 30.0);
+  const aqua::ClosedLoopResult r = aqua::run_closed_loop(parameters(), map, c, m, {});
+  const double P = parameters().gait.P0;
+  const double settling = surge_settling_time(r.simulation, m, P);
+  double final_u = 0.0;
+  int n = 0;
+  for (const aqua::TrajectorySample& s : r.simulation.samples)
+    if (s.t > r.simulation.samples.back().t - P + 1e-9) final_u += aqua::surge_speed(s.x), ++n;
+  final_u /= n;
+  std::printf(
+      "full-vehicle surge step: %s; settling %.2f s (thesis 1.4 s), final mean u %.5f m/s, "
+      "max |psi| %.2e rad\n",
+      r.brief_report().c_str(), settling, final_u, largest_abs_yaw(r.simulation));
+  for (const std::string& w : r.warnings)
+    std::printf("  warning: %s\n", w.c_str());
+  EXPECT_EQ(r.status, floquet::Status::converged) << r.brief_report();
+  EXPECT_GT(settling, 0.0);
+  EXPECT_NEAR(final_u, 0.5, 0.01);
+  EXPECT_LT(largest_abs_yaw(r.simulation), 0.1);
+}
+
+// The integrator modes of the swim are X, Y, Z, φ, θ, ψ in block order, and the axis targets
+// reach the right modes: the placed J'_c is the axis targets in that order.
+TEST(FloquetControllerSwim, AxisTargetsGoToTheModesOfTheirAxes) {
+  EXPECT_EQ(aqua::integrator_mode_axes(linearization().model),
+            (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  const aqua::FloquetController c(parameters(), linearization(), aqua::paddle_loop_options());
+  const Eigen::VectorXd placed = c.placement().J_controlled.diagonal();
+  EXPECT_EQ(placed, *aqua::paddle_loop_options().gains.axis_exponents);
+  aqua::FloquetControllerOptions both = aqua::paddle_loop_options();
+  both.gains.modes = {0, 1, 2, 3, 4, 5};
+  EXPECT_THROW(aqua::FloquetController(parameters(), linearization(), both), floquet::InputError);
 }
 
 }  // namespace

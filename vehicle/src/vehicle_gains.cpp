@@ -17,13 +17,20 @@ bool VehicleGainOptions::is_valid(std::string* why) const {
                   "exponents[" + std::to_string(i) + "]", "must be finite");
   for (std::size_t i = 0; i < modes.size(); ++i)
     check.require(modes[i] >= 0, "modes[" + std::to_string(i) + "]", "must be >= 0");
+  if (axis_exponents) {
+    check.require(axis_exponents->allFinite() && (axis_exponents->array() < 0.0).all(),
+                  "axis_exponents", "must be six finite numbers < 0 (1/s)");
+    check.require(exponents.empty() && modes.empty(), "axis_exponents",
+                  "cannot be given together with exponents or modes");
+  }
   check.require(phases >= 0, "phases", "must be >= 0 (0: automatic)")
       .require(harmonics >= 0, "harmonics", "must be >= 0");
   return check.ok();
 }
 
-std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source) {
-  const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
+namespace {
+
+std::vector<int> integrator_modes_of(const floquet::FloquetFactors& f, const std::string& source) {
   if (!f.is_modal())
     throw floquet::NumericalError(
         "the Floquet factors are not modal (a defective monodromy; a model with the exact "
@@ -48,6 +55,33 @@ std::vector<int> integrator_modes(const floquet::Model& model, const std::string
   return modes;
 }
 
+std::vector<int> mode_axes(const floquet::FloquetFactors& f, const std::vector<int>& modes,
+                           const std::string& source) {
+  const Eigen::MatrixXd inverse = f.F_inverse(0.0);
+  std::vector<int> axes;
+  for (int k : modes) {
+    Eigen::Index axis = 0;
+    inverse.row(f.blocks()[k].start).tail(6).cwiseAbs().maxCoeff(&axis);
+    if (std::find(axes.begin(), axes.end(), static_cast<int>(axis)) != axes.end())
+      throw floquet::InputError(source, "modes",
+                                "two integrator modes integrate the same axis " +
+                                    std::to_string(axis) + ": give the exponents by mode");
+    axes.push_back(static_cast<int>(axis));
+  }
+  return axes;
+}
+
+}  // namespace
+
+std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source) {
+  return integrator_modes_of(floquet::compute_floquet_factors(model.A), source);
+}
+
+std::vector<int> integrator_mode_axes(const floquet::Model& model, const std::string& source) {
+  const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
+  return mode_axes(f, integrator_modes_of(f, source), source);
+}
+
 floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
                                                     const VehicleGainOptions& options,
                                                     const std::string& source) {
@@ -55,6 +89,13 @@ floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
   if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
   floquet::PlacementRequest request;
   request.exponents = options.exponents;
+  if (options.axis_exponents) {
+    const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
+    request.modes = integrator_modes_of(f, source);
+    for (int axis : mode_axes(f, request.modes, source))
+      request.exponents.push_back({(*options.axis_exponents)[axis], 0.0});
+    return request;
+  }
   request.modes = options.modes.empty() ? integrator_modes(model, source) : options.modes;
   if (request.exponents.empty())
     request.exponents.assign(request.modes.size(), {critically_damped_exponent, 0.0});

@@ -9,8 +9,11 @@
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "aqua/body.hpp"
 
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
@@ -26,6 +29,9 @@ struct VehicleGainOptions {
   std::vector<std::complex<double>> exponents;
   // Modes to control (indices into floquet::FloquetFactors::blocks()). Empty: integrator_modes().
   std::vector<int> modes;
+  // With `exponents` and `modes` empty: the target of each integrator mode by the axis it
+  // integrates, (X, Y, Z, φ, θ, ψ) (1/s, real, < 0); see integrator_mode_axes().
+  std::optional<Vector6> axis_exponents;
   int phases = 0;     // gain-table phase points; 0: automatic (PlacementOptions::grid)
   int harmonics = 8;  // highest order of the K_x(t) harmonic fit (PlacementOptions::harmonics)
 
@@ -37,6 +43,12 @@ struct VehicleGainOptions {
 // PositionRows::exact has Jordan blocks in its zero exponents), InputError(source, "modes", …)
 // when there are not six zero exponents.
 std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source = "");
+
+// The axis (0..5: X, Y, Z, φ, θ, ψ) each of integrator_modes() integrates: the position state
+// with the largest |entry| in the mode's row of F⁻¹(0) (the thesis's Table 4-1 reads the same
+// relation off the mean of F⁻¹). Throws as integrator_modes(), and InputError(source, "modes", …)
+// when two modes claim one axis.
+std::vector<int> integrator_mode_axes(const floquet::Model& model, const std::string& source = "");
 
 // The placement request the options describe for this model (the defaults filled in).
 floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,

@@ -62,6 +62,12 @@ bool FloquetControllerOptions::is_valid(std::string* why) const {
   return floquet::OptionsCheck(why).nested(gains, "gains").ok();
 }
 
+FloquetControllerOptions paddle_loop_options() {
+  FloquetControllerOptions o;
+  o.gains.axis_exponents = (Vector6() << -1.0, -1.0, -0.5, -1.0, -0.5, -1.0).finished();
+  return o;
+}
+
 FloquetController::FloquetController(const VehicleParameters& parameters,
                                      const VehicleLinearization& linearization,
                                      const FloquetControllerOptions& options)

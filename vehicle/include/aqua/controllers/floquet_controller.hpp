@@ -49,6 +49,13 @@ struct FloquetControllerOptions {
   bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
+// The targets for the closed loop through the paddles (reverse model on the PaddleForceMap): the
+// thesis's −1 1/s on the X, Y, φ, ψ integrator modes, −0.5 1/s on Z and θ. With −1 on all six,
+// the heave–pitch loop through the paddles oscillates and diverges (measured on the surge step:
+// |θ| 0.83 rad by t = 28 s; −1 on Z with θ at −0.5 diverges too; −1 on θ with Z at −0.5 rings,
+// |θ| 0.14 rad, u not settled in 30 s); −0.5 on both is stable. docs/controllers-floquet.md.
+FloquetControllerOptions paddle_loop_options();
+
 class FloquetController final : public Controller {
  public:
   // Places the exponents on linearization.model (12 states, thesis position rows). Throws

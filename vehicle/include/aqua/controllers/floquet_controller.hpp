@@ -19,7 +19,9 @@
 // halves of a period apart, so we use the phase itself, ControllerInput::paddle_phase.)
 //
 //   const VehicleLinearization lin = linearize_straight_swim(parameters, swim_options, options);
-//   const FloquetController floquet(parameters, lin, {});
+//   const FloquetController floquet(parameters, lin, {});  // the thesis's targets
+//   const FloquetController paddles(parameters, lin, paddle_loop_options());  // through the
+//   paddles
 #pragma once
 
 #include <string>
@@ -43,7 +45,8 @@ struct FloquetControllerOptions {
   // Measure the deviation from the trimmed orbit's own oscillation about the reference as well:
   // x − x_d − x̃*(τ), x̃* the orbit's periodic part (ν* minus its mean, the positions and angles
   // its zero-mean integral), which the linear model's δx is taken from. false: x − x_d, the
-  // thesis's (3.47) with η_d = F⁻¹ x_d, which feeds the gait's own oscillation back.
+  // thesis's (3.47) with η_d = F⁻¹ x_d, which feeds the gait's own oscillation back. (Measured
+  // worse through the paddles, docs/controllers-floquet.md; hence off.)
   bool follow_orbit = false;
 
   bool is_valid(std::string* why) const;  // false with "field: reason" in *why

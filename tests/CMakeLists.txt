@@ -96,7 +96,9 @@ add_executable(test_vehicle
   vehicle/test_directional_stability.cpp
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
-  vehicle/test_periodic_vehicle.cpp)
+  vehicle/test_periodic_vehicle.cpp
+  vehicle/test_maneuvers.cpp
+  vehicle/test_tracking_metrics.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")

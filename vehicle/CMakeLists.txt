@@ -18,6 +18,10 @@ add_library(floquet_vehicle
   src/straight_swim.cpp
   src/periodic_vehicle.cpp
   src/vehicle_linearization.cpp
+  src/reference_table.cpp
+  src/maneuvers.cpp
+  src/reference_file.cpp
+  src/tracking_metrics.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

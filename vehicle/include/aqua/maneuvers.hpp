@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct Maneuver {
   // step_from to step_to, so the 2 % band is 0.02 |step_to − step_from| around step_to.
   int tracked = 6;  // state_index::u
   double step_from = 0.0, step_to = 0.0;
+  // The settling metrics look at [0, settle_window_end) only (the pitch pulses are judged on the
+  // first pulse, [2, 7) s); infinity: the whole run.
+  double settle_window_end = std::numeric_limits<double>::infinity();
   Current current;  // a disturbance (§4.3.4); none by default
 };
 

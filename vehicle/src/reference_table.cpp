@@ -1,0 +1,104 @@
+#include "reference_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "aqua/body.hpp"
+#include "floquet/errors.hpp"
+
+namespace aqua::detail {
+namespace {
+
+using Columns = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+// The tabulated motion at the grid points.
+struct ReferenceTable {
+  double step = 0.0, duration = 0.0;
+  Columns position, velocity, acceleration;
+
+  Reference at(double t) const;
+  Reference coasting(double t) const;
+};
+
+Reference ReferenceTable::at(double t) const {
+  if (t >= duration) return coasting(t);
+  const Eigen::Index cells = acceleration.cols() - 1;
+  const double s = std::max(t, 0.0) / step;
+  const Eigen::Index k = std::min<Eigen::Index>(static_cast<Eigen::Index>(s), cells - 1);
+  const double w = std::min(s - static_cast<double>(k), 1.0);
+  Reference r;
+  r.position = (1.0 - w) * position.col(k) + w * position.col(k + 1);
+  r.velocity = (1.0 - w) * velocity.col(k) + w * velocity.col(k + 1);
+  r.acceleration = (1.0 - w) * acceleration.col(k) + w * acceleration.col(k + 1);
+  return r;
+}
+
+// After the end: linear velocity and attitude held, the position moving on along them.
+Reference ReferenceTable::coasting(double t) const {
+  const Eigen::Index last = position.cols() - 1;
+  Reference r;
+  r.position = position.col(last);
+  r.velocity.head<3>() = velocity.col(last).head<3>();
+  const Vector6 end = r.position;
+  r.position.head<3>() +=
+      linear_velocity_transform(end[3], end[4], end[5]) * r.velocity.head<3>() * (t - duration);
+  return r;
+}
+
+// s_d at t: the integrated entries from `integrated`, the prescribed ones from the definition.
+Vector6 merged_position(const ReferenceDefinition& d, double t, const Vector6& integrated) {
+  Vector6 s = integrated;
+  if (d.position) {
+    const Vector6 given = d.position(t);
+    for (int i = 0; i < 6; ++i)
+      if (d.prescribed[i]) s[i] = given[i];
+  }
+  return s;
+}
+
+// One classical Runge–Kutta step of ṡ = J(η₂) ν_d(t) for the integrated entries.
+Vector6 runge_kutta_step(const ReferenceDefinition& d, double t, double h, const Vector6& s) {
+  const auto rate = [&](double tau, const Vector6& x) {
+    return kinematics(merged_position(d, tau, x), d.velocity(tau));
+  };
+  const Vector6 k1 = rate(t, s);
+  const Vector6 k2 = rate(t + 0.5 * h, s + 0.5 * h * k1);
+  const Vector6 k3 = rate(t + 0.5 * h, s + 0.5 * h * k2);
+  const Vector6 k4 = rate(t + h, s + h * k3);
+  return s + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+}  // namespace
+
+double reference_grid_step(double duration) {
+  return std::max(1e-3, duration / 1e5);
+}
+
+std::function<Reference(double t)> tabulate_reference(const ReferenceDefinition& d) {
+  if (!(d.duration > 0.0) || !std::isfinite(d.duration))
+    throw floquet::InputError("", "duration", "a reference needs a finite duration > 0 s");
+  const Eigen::Index cells = std::max<Eigen::Index>(
+      1, static_cast<Eigen::Index>(std::ceil(d.duration / reference_grid_step(d.duration) - 1e-9)));
+  auto table = std::make_shared<ReferenceTable>();
+  table->duration = d.duration;
+  table->step = d.duration / static_cast<double>(cells);
+  table->position.resize(6, cells + 1);
+  table->velocity.resize(6, cells + 1);
+  table->acceleration.resize(6, cells + 1);
+  Vector6 s = d.initial_position;
+  for (Eigen::Index k = 0; k <= cells; ++k) {
+    const double t = static_cast<double>(k) * table->step;
+    table->position.col(k) = merged_position(d, t, s);
+    table->velocity.col(k) = d.velocity(t);
+    table->acceleration.col(k) = d.acceleration(t);
+    if (k == cells) break;
+    s = runge_kutta_step(d, t, table->step, s);
+  }
+  if (!table->position.allFinite() || !table->velocity.allFinite() ||
+      !table->acceleration.allFinite())
+    throw floquet::NumericalError("reference: the tabulated motion is not finite");
+  return [table](double t) { return table->at(t); };
+}
+
+}  // namespace aqua::detail

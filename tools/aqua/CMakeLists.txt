@@ -1,5 +1,6 @@
 add_executable(aqua main.cpp common.cpp simulate_command.cpp thrust_command.cpp reverse_command.cpp
   validate_command.cpp
-  linearize_command.cpp gains_command.cpp linear_report.cpp vehicle_linear_model.cpp)
+  linearize_command.cpp gains_command.cpp linear_report.cpp vehicle_linear_model.cpp
+  control_command.cpp compare_command.cpp control_run.cpp controller_choice.cpp)
 target_include_directories(aqua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aqua PRIVATE floquet::vehicle floquet_cli_common CLI11::CLI11 floquet_warnings)

@@ -36,6 +36,13 @@ Action add_linearize_command(CLI::App& app);
 // `aqua gains (--linear-model LIN.yaml | --speed U) --out GAINS.csv [--exponents L] [--modes L]`
 Action add_gains_command(CLI::App& app);
 
+// `aqua control --controller NAME (--maneuver NAME | --reference FILE) [--out RUN.csv] [--json]
+//  [--plot RUN.png] …`: one closed-loop run and its tracking metrics.
+Action add_control_command(CLI::App& app);
+// `aqua compare-controllers --maneuver NAME [--controllers LIST] [--json] [--plot FILE.png]
+//  [--out-dir DIR]`: the controllers side by side (thesis Table 4-3).
+Action add_compare_controllers_command(CLI::App& app);
+
 // Shared option handling.
 struct ModelOptions {
   std::string params;

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
                                      {"reverse", add_reverse_command(app)},
                                      {"validate", add_validate_command(app)},
                                      {"linearize", add_linearize_command(app)},
-                                     {"gains", add_gains_command(app)}},
+                                     {"gains", add_gains_command(app)},
+                                     {"control", add_control_command(app)},
+                                     {"compare-controllers", add_compare_controllers_command(app)}},
                                     "aqua");
 }

@@ -1,0 +1,74 @@
+// The pieces `aqua control` and `aqua compare-controllers` share: the run options, the thrust map,
+// the maneuver choice, the metrics in JSON and the column a run's plot shows.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "aqua/closed_loop.hpp"
+#include "aqua/maneuvers.hpp"
+#include "aqua/thrust_map.hpp"
+#include "aqua/tracking_metrics.hpp"
+#include "commands.hpp"
+#include "controller_choice.hpp"
+#include "json_writer.hpp"
+
+namespace aqua::cli {
+
+struct ControlRunArguments {
+  ModelOptions model;
+  std::string maneuver;                  // --maneuver NAME
+  std::string reference;                 // --reference FILE (control only)
+  double duration = 0.0;                 // 0: the maneuver's own (s)
+  double update_interval = 0.05;         // (s), §4.1
+  bool ideal_force = false;              // f straight to the body
+  std::string pid_gains = "simulation";  // simulation (Table 4-2) | experiment (Table 4-5)
+};
+
+// --duration, --update-interval, --ideal-force, --pid-gains and the model options.
+void add_control_run_options(CLI::App& command, ControlRunArguments& arguments);
+
+// InputError naming the option for a bad duration or update interval.
+void check_control_run_arguments(const ControlRunArguments& arguments);
+
+// --maneuver NAME or --reference FILE (exactly one).
+Maneuver chosen_maneuver(const ControlRunArguments& arguments, const VehicleParameters& parameters);
+
+ControllerSettings controller_settings(const ControlRunArguments& arguments);
+
+// The closed loop's options; progress lines on stderr as "aqua: <tag><line>".
+ClosedLoopOptions closed_loop_options(const ControlRunArguments& arguments, const std::string& tag);
+
+// The reverse model's thrust map for the chosen motor (built once, ~1 s).
+ThrustMap control_thrust_map(const VehicleParameters& parameters,
+                             const ControlRunArguments& arguments);
+
+// settling_time (null if none), overshoot, rms_error, final_error, max_force, max_heading_error,
+// peak_deviation, recovery_time (null if none).
+void write_metrics_json(floquet::cli::JsonWriter& w, const TrackingMetrics& metrics);
+
+// The run CSV's column of a VehicleState index ("u", "phi", …) and its unit ("m/s", "rad", …).
+std::string tracked_column(int tracked);
+std::string tracked_unit(int tracked);
+
+// "12.3 s" or "never" (or "-" without a step).
+std::string settling_text(const std::optional<double>& seconds, const Maneuver& maneuver);
+
+// A temporary file for a run CSV that is plotted but not kept; removed by the destructor.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& suffix);
+  ~ScratchFile();
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace aqua::cli

@@ -1,0 +1,30 @@
+#include "controller_choice.hpp"
+
+#include "aqua/controllers/model_based.hpp"
+#include "floquet/errors.hpp"
+
+namespace aqua::cli {
+
+std::vector<std::string> controller_names() {
+  return {"pid", "mbl", "mbnl", "miac", "floquet"};
+}
+
+std::unique_ptr<Controller> make_controller(const std::string& name,
+                                            const VehicleParameters& parameters,
+                                            const ControllerSettings& settings) {
+  if (name == "pid") return std::make_unique<PidController>(settings.gains);
+  if (name == "mbl")
+    return std::make_unique<ModelBasedController>(parameters, settings.gains,
+                                                  ModelBasedForm::linearizing);
+  if (name == "mbnl")
+    return std::make_unique<ModelBasedController>(parameters, settings.gains,
+                                                  ModelBasedForm::nonlinear);
+  if (name == "miac" || name == "floquet")
+    throw floquet::InputError("", "--controller",
+                              "'" + name + "' is not built yet (available: pid, mbl, mbnl)");
+  throw floquet::InputError(
+      "", "--controller",
+      "unknown controller '" + name + "' (known: pid, mbl, mbnl, miac, floquet)");
+}
+
+}  // namespace aqua::cli

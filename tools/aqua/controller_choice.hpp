@@ -1,0 +1,38 @@
+// The controllers of `aqua control` and `aqua compare-controllers` by name (thesis ch. 3):
+// pid (3.5), mbl (3.9), mbnl (3.12), miac (§3.4) and floquet (§3.5).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aqua/controllers/controller.hpp"
+#include "aqua/controllers/pid.hpp"
+#include "aqua/params.hpp"
+#include "vehicle_linear_model.hpp"
+
+namespace aqua::cli {
+
+// What the factory needs beyond the vehicle parameters. The MIAC and Floquet controllers are
+// designed on the linear periodic model of the straight swim; `linear` says how to make it
+// (linearize_vehicle at `linear.speed`, 0.5 m/s as in the thesis's §4.1.3–4.1.4), so a factory
+// can build it only when one of them is asked for.
+struct ControllerSettings {
+  PidGains gains = thesis_simulation_gains();  // Table 4-2 (or 4-5, --pid-gains experiment)
+  LinearModelArguments linear = [] {
+    LinearModelArguments a;
+    a.speed = 0.5;
+    return a;
+  }();
+};
+
+// "pid", "mbl", "mbnl", "miac", "floquet" (the order of the thesis's Table 4-3, MBL after PID).
+std::vector<std::string> controller_names();
+
+// Throws floquet::InputError("", "--controller", ...) for an unknown name (and, for now, for
+// miac and floquet: not built yet).
+std::unique_ptr<Controller> make_controller(const std::string& name,
+                                            const VehicleParameters& parameters,
+                                            const ControllerSettings& settings);
+
+}  // namespace aqua::cli

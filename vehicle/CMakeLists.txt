@@ -22,6 +22,9 @@ add_library(floquet_vehicle
   src/maneuvers.cpp
   src/reference_file.cpp
   src/tracking_metrics.cpp
+  src/controllers/pid.cpp
+  src/controllers/model_based.cpp
+  src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -124,7 +124,9 @@ floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
 floquet_mark_slow(cli AquaCli.ThrustAndReverseJson AquaCli.BadInputExitsTwoWithOneLineAndNoOutputFile
   AquaCli.LinearizeThenGainsPlaceTheRequestedExponents
-  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex)
+  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex
+  AquaCli.ControlThroughThePaddles AquaCli.ControlAndComparePlotsArePngFiles
+  AquaCli.ControlAndCompareRejectBadInputWithOneLineAndNoFiles)
 
 # floquet chart through the program (and mpirun when OpenMPI is installed).
 add_executable(test_chart_cli tools/test_chart_cli.cpp)

@@ -227,4 +227,163 @@ TEST(AquaCli, LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex) {
     EXPECT_EQ(floquet::load_model(folder.path() / "schedule" / file).A.rows(), 12);
 }
 
+// ---- aqua control and aqua compare-controllers (short runs; ideal-force mode needs no map) ----
+
+// The mean of column `name` over the last `rows` rows of a run CSV.
+double mean_of_last_rows(const std::string& csv, const std::string& name, int rows) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int column = 0;
+  for (std::string cell; std::getline(header, cell, ',') && cell != name;)
+    ++column;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    for (int c = 0; c <= column; ++c)
+      std::getline(row, cell, ',');
+    values.push_back(std::stod(cell));
+  }
+  double sum = 0.0;
+  for (int i = 0; i < rows; ++i)
+    sum += values[values.size() - 1 - i];
+  return sum / rows;
+}
+
+TEST(AquaCli, ControlWritesTheRunCsvAndTheMetricsAsJson) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "run.csv").string();
+  const CliRun r = aqua_cli({"control", "--controller", "mbnl", "--maneuver", "surge-step",
+                             "--duration", "2", "--ideal-force", "--out", out, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"controller\": \"mbnl\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"maneuver\": \"surge-step\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"status\": \"converged\""), std::string::npos);
+  // The step 0.3 -> 0.5 m/s has not settled within 2 s.
+  EXPECT_NE(r.out.find("\"settling_time\": null"), std::string::npos);
+  EXPECT_NE(r.out.find("\"recovery_time\": null"), std::string::npos);
+  for (const char* key : {"overshoot", "rms_error", "max_force", "max_heading_error"})
+    EXPECT_GE(json_number(r.out, key), 0.0) << key;
+  EXPECT_NE(r.err.find("aqua: t = 1 s of 2"), std::string::npos) << r.err;
+  const std::string csv = slurp(out);
+  EXPECT_EQ(csv.rfind("t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r,u_d,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 201);
+  // final_error is the last paddle period's mean of u − u_d: the CSV's last 0.5 s (51 rows of
+  // 10 ms; no ripple in ideal-force mode, so the row mean is that period mean to O(Δt)).
+  EXPECT_NEAR(json_number(r.out, "final_error"), mean_of_last_rows(csv, "u", 51) - 0.5, 2e-3);
+  // Text mode, a reference file.
+  const CliRun text = aqua_cli({"control", "--controller", "pid", "--reference",
+                                std::string(AQUA_EXAMPLES_DIR) + "/../references/surge-ramp.csv",
+                                "--duration", "2", "--ideal-force"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("pid on reference from"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("settling -"), std::string::npos) << text.out;  // no step
+}
+
+// The full loop: controller, reverse model on the thrust map, paddles.
+TEST(AquaCli, ControlThroughThePaddles) {
+  const CliRun r = aqua_cli(
+      {"control", "--controller", "pid", "--maneuver", "surge-current", "--duration", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("aqua control: pid on hold 0.455 m/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("current: peak deviation"), std::string::npos) << r.out;
+}
+
+TEST(AquaCli, ControlAndCompareRejectBadInputWithOneLineAndNoFiles) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "run.csv").string();
+  const std::string plot = (folder.path() / "run.png").string();
+  const std::string dir = (folder.path() / "runs").string();
+  const std::string ragged = (folder.path() / "ragged.csv").string();
+  std::ofstream(ragged) << "t,u_d\n0,0.5\n1\n";
+  const std::string file = (folder.path() / "file").string();
+  std::ofstream(file) << "x";
+  const std::vector<std::string> ideal = {"--duration", "1", "--ideal-force", "--out", out,
+                                          "--plot",     plot};
+  const auto control = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "control");
+    args.insert(args.end(), ideal.begin(), ideal.end());
+    return args;
+  };
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {control({"--controller", "pid", "--maneuver", "barrel-roll"}), "--maneuver: unknown"},
+      {control({"--controller", "pid"}), "exactly one"},
+      {control({"--controller", "pid", "--maneuver", "surge-step", "--reference", ragged}),
+       "exactly one"},
+      {control({"--controller", "pid", "--reference", ragged}), "ragged.csv:3: u_d: expected 2"},
+      {control({"--controller", "miac", "--maneuver", "surge-step"}), "not built yet"},
+      {control({"--controller", "pid", "--maneuver", "surge-step", "--update-interval", "0"}),
+       "--update-interval"},
+      {control({"--controller", "pid", "--maneuver", "surge-step", "--duration", "-1"}),
+       "--duration"},
+      {control({"--controller", "lqr", "--maneuver", "surge-step"}), "--controller"},
+      {{"control", "--controller", "pid", "--maneuver", "surge-step", "--plot",
+        (folder.path() / "missing" / "x.png").string(), "--out", out},
+       "--plot"},
+      {{"compare-controllers", "--maneuver", "surge-step", "--controllers", "pid,lqr",
+        "--ideal-force", "--out-dir", dir},
+       "unknown controller 'lqr'"},
+      {{"compare-controllers", "--maneuver", "surge-step", "--controllers", "pid,pid",
+        "--ideal-force", "--out-dir", dir},
+       "twice"},
+      {{"compare-controllers", "--maneuver", "surge-step", "--controllers", "pid", "--ideal-force",
+        "--out-dir", file},
+       "not a folder"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CliRun r = aqua_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args[1] << " " << args[2] << ": " << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(std::filesystem::exists(out)) << "partial output for " << args[2];
+    EXPECT_FALSE(std::filesystem::exists(plot)) << "partial output for " << args[2];
+    EXPECT_FALSE(std::filesystem::exists(dir)) << "partial output for " << args[2];
+  }
+}
+
+TEST(AquaCli, CompareControllersTabulatesBesideTheThesis) {
+  TemporaryFolder folder;
+  const std::string dir = (folder.path() / "runs").string();
+  const CliRun r =
+      aqua_cli({"compare-controllers", "--maneuver", "surge-step", "--controllers", "pid,mbl,mbnl",
+                "--duration", "2", "--ideal-force", "--out-dir", dir, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"controller\": \"pid\""), std::string::npos) << r.out;
+  // Table 4-3: PID and MBNL 15 s; MBL is not in the table.
+  EXPECT_EQ(json_number(r.out, "thesis_settling_time"), 15.0);
+  EXPECT_NE(r.out.find("\"controller\": \"mbl\",\n      \"status\": \"converged\",\n      "
+                       "\"failure\": \"\",\n      \"thesis_settling_time\": null"),
+            std::string::npos)
+      << r.out;
+  for (const char* name : {"pid", "mbl", "mbnl"})
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / (std::string(name) + ".csv")));
+  const CliRun text = aqua_cli({"compare-controllers", "--maneuver", "surge-step", "--controllers",
+                                "mbnl", "--duration", "2", "--ideal-force"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("thesis (s)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("mbnl"), std::string::npos) << text.out;
+}
+
+TEST(AquaCli, ControlAndComparePlotsArePngFiles) {
+  TemporaryFolder folder;
+  const std::string plot = (folder.path() / "run.png").string();
+  const CliRun r = aqua_cli({"control", "--controller", "pid", "--maneuver", "roll-step",
+                             "--duration", "2", "--ideal-force", "--plot", plot});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = slurp(plot);
+  EXPECT_EQ(png.rfind("\x89PNG\r\n\x1a\n", 0), 0u);
+  const std::string overlay = (folder.path() / "compare.png").string();
+  const CliRun c = aqua_cli({"compare-controllers", "--maneuver", "pitch-sine", "--controllers",
+                             "pid,mbnl", "--duration", "2", "--ideal-force", "--plot", overlay});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(slurp(overlay).rfind("\x89PNG\r\n\x1a\n", 0), 0u);
+  // Nothing but the two plots is left in the folder.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),
+                          std::filesystem::directory_iterator{}),
+            2);
+}
+
 }  // namespace

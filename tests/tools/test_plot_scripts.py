@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """CTest test of the plot scripts (tools/plot/): plot_chart.py on small synthetic 2-D and 1-D chart
-CSVs written here, plot_multipliers.py on a synthetic `floquet exponents --json` object, and their
-bad-input behaviour (exit 2, one line on stderr, no file left).
+CSVs written here, plot_multipliers.py on a synthetic `floquet exponents --json` object,
+plot_control.py on synthetic closed-loop runs (one, and two overlaid), and their bad-input
+behaviour (exit 2, one line on stderr, no file left).
 
     test_plot_scripts.py PLOT_DIR
 """
@@ -53,8 +54,61 @@ def row(values, exponent):
                                                  "64", "1e-12"])
 
 
+RUN_COLUMNS = ("t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r,u_d,v_d,w_d,p_d,q_d,r_d,x_d,y_d,z_d,phi_d,"
+               "theta_d,psi_d,f_X,f_Y,f_Z,f_K,f_M,f_N").split(",")
+
+
+def write_run(path, tau, columns=RUN_COLUMNS):
+    """A synthetic surge step 0.3 -> 0.5 m/s with time constant tau, in the closed_loop_csv
+    layout (plus one paddle column the script must ignore)."""
+    with open(path, "w") as f:
+        f.write(",".join(columns) + ",A_front_left\n")
+        for i in range(301):
+            t = 0.05 * i
+            values = dict.fromkeys(columns, 0.0)
+            values.update(t=t, u=0.5 - 0.2 * math.exp(-t / tau) + 0.01 * math.sin(4 * math.pi * t),
+                          u_d=0.5, x_d=0.5 * t, f_X=2.0 * math.exp(-t / tau), f_M=0.1)
+            f.write(",".join(repr(values[c]) for c in columns) + ",0.4\n")
+
+
+def check_control_plots(folder):
+    run1, run2 = os.path.join(folder, "pid.csv"), os.path.join(folder, "mbnl.csv")
+    write_run(run1, 3.0)
+    write_run(run2, 1.0)
+    out = os.path.join(folder, "control.png")
+    r = run("plot_control.py", run1, out, "--tracked", "u", "--title", "pid on surge-step")
+    check(r.returncode == 0, f"control run: exit 0 ({r.stderr!r})")
+    check_png(out, "control run")
+    out2 = os.path.join(folder, "compare.png")
+    r = run("plot_control.py", run1, run2, out2, "--tracked", "u", "--labels", "pid,mbnl")
+    check(r.returncode == 0, f"control overlay: exit 0 ({r.stderr!r})")
+    check_png(out2, "control overlay")
+    bad = os.path.join(folder, "bad-control")
+    os.mkdir(bad)
+    out_bad = os.path.join(bad, "x.png")
+    no_force = os.path.join(bad, "noforce.csv")
+    write_run(no_force, 1.0, [c for c in RUN_COLUMNS if c != "f_M"])
+    text = os.path.join(bad, "text.csv")
+    with open(text, "w") as f:
+        f.write(",".join(RUN_COLUMNS) + "\n" + ",".join(["0"] * len(RUN_COLUMNS)) + "\n" +
+                ",".join(["1"] * 7 + ["fast"] + ["1"] * (len(RUN_COLUMNS) - 8)) + "\n")
+    check_fails("control: missing run", bad, "plot_control.py", os.path.join(bad, "none.csv"),
+                out_bad, "--tracked", "u")
+    check_fails("control: missing column", bad, "plot_control.py", no_force, out_bad,
+                "--tracked", "u")
+    check_fails("control: not a number", bad, "plot_control.py", text, out_bad, "--tracked", "u")
+    check_fails("control: unknown tracked column", bad, "plot_control.py", run1, out_bad,
+                "--tracked", "speed")
+    check_fails("control: labels do not match", bad, "plot_control.py", run1, run2, out_bad,
+                "--tracked", "u", "--labels", "pid")
+    check_fails("control: no --tracked", bad, "plot_control.py", run1, out_bad)
+    check_fails("control: missing output folder", bad, "plot_control.py", run1,
+                os.path.join(bad, "missing", "x.png"), "--tracked", "u")
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="floquet-plot-test-") as folder:
+        check_control_plots(folder)
         # 2-D: a tongue-like unstable region, first parameter slowest.
         chart2 = os.path.join(folder, "chart2.csv")
         with open(chart2, "w") as f:

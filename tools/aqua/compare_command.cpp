@@ -65,7 +65,7 @@ void check_out_dir(const std::string& folder) {
 std::string seconds_or_dash(const std::optional<double>& s) {
   if (!s) return "-";
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f", *s);
+  std::snprintf(text, sizeof text, "%.2f", *s);
   return text;
 }
 
@@ -76,7 +76,7 @@ void print_table(const Maneuver& maneuver, const std::vector<ControllerRun>& run
       "tracked %s, period-averaged; settling: 2 %% band of the step, from t = 0 "
       "(thesis: Table 4-3)\n",
       tracked_column(maneuver.tracked).c_str());
-  std::printf("%-10s %12s %11s %14s %13s %13s  %s\n", "controller", "settling", "thesis (s)",
+  std::printf("%-10s %12s %11s %14s %13s %13s  %s\n", "controller", "settling (s)", "thesis (s)",
               "overshoot (%)", ("RMS (" + unit + ")").c_str(), ("final (" + unit + ")").c_str(),
               "status");
   for (const ControllerRun& r : runs) {
@@ -87,9 +87,12 @@ void print_table(const Maneuver& maneuver, const std::vector<ControllerRun>& run
       continue;
     }
     const TrackingMetrics& m = r.metrics;
+    const std::string settling = maneuver.step_from == maneuver.step_to ? "-"
+                                 : m.settling_time ? seconds_or_dash(m.settling_time)
+                                                   : "never";
     std::printf("%-10s %12s %11s %14.2f %13.4g %13.4g  %s\n", r.controller.c_str(),
-                settling_text(m.settling_time, maneuver).c_str(), thesis.c_str(), m.overshoot,
-                m.rms_error, m.final_error, floquet::to_string(r.result->status).c_str());
+                settling.c_str(), thesis.c_str(), m.overshoot, m.rms_error, m.final_error,
+                floquet::to_string(r.result->status).c_str());
   }
 }
 
@@ -159,14 +162,14 @@ int run(const CompareArguments& a) {
   std::vector<std::unique_ptr<Controller>> controllers;
   for (const std::string& name : controller_list(a.controllers))
     controllers.push_back(make_controller(name, parameters, settings));
-  const ThrustMap map = control_thrust_map(parameters, a.run);  // one map for every run
+  const std::optional<ThrustMap> map = control_thrust_map(parameters, a.run);  // one for all
   std::vector<ControllerRun> runs;
   for (const auto& controller : controllers) {
     ControllerRun r;
     r.controller = controller->name();
     try {
-      r.result = run_closed_loop(parameters, map, *controller, maneuver,
-                                 closed_loop_options(a.run, r.controller + ": "));
+      r.result = fly(parameters, map, *controller, maneuver,
+                     closed_loop_options(a.run, maneuver, r.controller + ": "));
       r.metrics = tracking_metrics(*r.result, maneuver);
     } catch (const floquet::NumericalError& e) {
       r.failure = e.what();

@@ -88,9 +88,9 @@ int run(const ControlArguments& a) {
   const Maneuver maneuver = chosen_maneuver(a.run, parameters);
   const std::unique_ptr<Controller> controller =
       make_controller(a.controller, parameters, controller_settings(a.run));
-  const ThrustMap map = control_thrust_map(parameters, a.run);
+  const std::optional<ThrustMap> map = control_thrust_map(parameters, a.run);
   const ClosedLoopResult r =
-      run_closed_loop(parameters, map, *controller, maneuver, closed_loop_options(a.run, ""));
+      fly(parameters, map, *controller, maneuver, closed_loop_options(a.run, maneuver, ""));
   const TrackingMetrics m = tracking_metrics(r, maneuver);
   write_outputs(a, maneuver, r);
   if (a.json)

@@ -10,6 +10,7 @@
 
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 
 namespace aqua::cli {
 
@@ -51,21 +52,35 @@ ControllerSettings controller_settings(const ControlRunArguments& a) {
   return s;
 }
 
-ClosedLoopOptions closed_loop_options(const ControlRunArguments& a, const std::string& tag) {
+ClosedLoopOptions closed_loop_options(const ControlRunArguments& a, const Maneuver& maneuver,
+                                      const std::string& tag) {
   ClosedLoopOptions o;
+  const std::string of =
+      " of " + floquet::format_number(a.duration > 0.0 ? a.duration : maneuver.duration, 6);
   o.duration = a.duration;
   o.update_interval = a.update_interval;
   o.ideal_force = a.ideal_force;
   o.simulation.paddle = paddle_options(a.model);
   o.simulation.motor = motor_model(a.model);
-  o.progress = [tag](const std::string& line) { std::cerr << "aqua: " << tag << line << "\n"; };
+  o.progress = [tag, of](const std::string& line) {
+    std::cerr << "aqua: " << tag << line << of << "\n";
+  };
   return o;
 }
 
-ThrustMap control_thrust_map(const VehicleParameters& parameters, const ControlRunArguments& a) {
+std::optional<ThrustMap> control_thrust_map(const VehicleParameters& parameters,
+                                            const ControlRunArguments& a) {
+  if (a.ideal_force) return std::nullopt;
   ThrustMapOptions options;
   options.paddle.motor = motor_model(a.model);
   return ThrustMap(parameters, options);
+}
+
+ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<ThrustMap>& map,
+                     const Controller& controller, const Maneuver& maneuver,
+                     const ClosedLoopOptions& options) {
+  return map ? run_closed_loop(parameters, *map, controller, maneuver, options)
+             : run_closed_loop(parameters, controller, maneuver, options);
 }
 
 void write_metrics_json(floquet::cli::JsonWriter& w, const TrackingMetrics& m) {

@@ -40,12 +40,19 @@ Maneuver chosen_maneuver(const ControlRunArguments& arguments, const VehiclePara
 
 ControllerSettings controller_settings(const ControlRunArguments& arguments);
 
-// The closed loop's options; progress lines on stderr as "aqua: <tag><line>".
-ClosedLoopOptions closed_loop_options(const ControlRunArguments& arguments, const std::string& tag);
+// The closed loop's options; progress lines on stderr as "aqua: <tag>t = 5 s of 30".
+ClosedLoopOptions closed_loop_options(const ControlRunArguments& arguments,
+                                      const Maneuver& maneuver, const std::string& tag);
 
-// The reverse model's thrust map for the chosen motor (built once, ~1 s).
-ThrustMap control_thrust_map(const VehicleParameters& parameters,
-                             const ControlRunArguments& arguments);
+// The reverse model's thrust map for the chosen motor (built once, ~1 s); none in ideal-force
+// mode, which needs no paddles.
+std::optional<ThrustMap> control_thrust_map(const VehicleParameters& parameters,
+                                            const ControlRunArguments& arguments);
+
+// run_closed_loop on the map, or without one in ideal-force mode.
+ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<ThrustMap>& map,
+                     const Controller& controller, const Maneuver& maneuver,
+                     const ClosedLoopOptions& options);
 
 // settling_time (null if none), overshoot, rms_error, final_error, max_force, max_heading_error,
 // peak_deviation, recovery_time (null if none).

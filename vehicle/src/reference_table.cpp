@@ -46,26 +46,36 @@ Reference ReferenceTable::coasting(double t) const {
   return r;
 }
 
-// s_d at t: the integrated entries from `integrated`, the prescribed ones from the definition.
-Vector6 merged_position(const ReferenceDefinition& d, double t, const Vector6& integrated) {
+// What the definition prescribes at one instant: ν_d and the given entries of s_d.
+struct Prescribed {
+  Vector6 velocity, position;
+};
+
+Prescribed prescribed_at(const ReferenceDefinition& d, double t) {
+  return {d.velocity(t), d.position ? d.position(t) : Vector6::Zero()};
+}
+
+// s_d: the integrated entries from `integrated`, the prescribed ones from `given`.
+Vector6 merged_position(const ReferenceDefinition& d, const Prescribed& given,
+                        const Vector6& integrated) {
   Vector6 s = integrated;
-  if (d.position) {
-    const Vector6 given = d.position(t);
-    for (int i = 0; i < 6; ++i)
-      if (d.prescribed[i]) s[i] = given[i];
-  }
+  for (int i = 0; i < 6; ++i)
+    if (d.prescribed[i]) s[i] = given.position[i];
   return s;
 }
 
-// One classical Runge–Kutta step of ṡ = J(η₂) ν_d(t) for the integrated entries.
-Vector6 runge_kutta_step(const ReferenceDefinition& d, double t, double h, const Vector6& s) {
-  const auto rate = [&](double tau, const Vector6& x) {
-    return kinematics(merged_position(d, tau, x), d.velocity(tau));
+// One classical Runge–Kutta step of ṡ = J(η₂) ν_d(t) for the integrated entries, from `start`
+// over h to `end` (the prescribed motion at t, t + h/2 and t + h).
+Vector6 runge_kutta_step(const ReferenceDefinition& d, const Prescribed& start,
+                         const Prescribed& middle, const Prescribed& end, double h,
+                         const Vector6& s) {
+  const auto rate = [&](const Prescribed& p, const Vector6& x) {
+    return kinematics(merged_position(d, p, x), p.velocity);
   };
-  const Vector6 k1 = rate(t, s);
-  const Vector6 k2 = rate(t + 0.5 * h, s + 0.5 * h * k1);
-  const Vector6 k3 = rate(t + 0.5 * h, s + 0.5 * h * k2);
-  const Vector6 k4 = rate(t + h, s + h * k3);
+  const Vector6 k1 = rate(start, s);
+  const Vector6 k2 = rate(middle, s + 0.5 * h * k1);
+  const Vector6 k3 = rate(middle, s + 0.5 * h * k2);
+  const Vector6 k4 = rate(end, s + h * k3);
   return s + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
@@ -86,14 +96,18 @@ std::function<Reference(double t)> tabulate_reference(const ReferenceDefinition&
   table->position.resize(6, cells + 1);
   table->velocity.resize(6, cells + 1);
   table->acceleration.resize(6, cells + 1);
+  const double h = table->step;
   Vector6 s = d.initial_position;
+  Prescribed now = prescribed_at(d, 0.0);
   for (Eigen::Index k = 0; k <= cells; ++k) {
-    const double t = static_cast<double>(k) * table->step;
-    table->position.col(k) = merged_position(d, t, s);
-    table->velocity.col(k) = d.velocity(t);
+    const double t = static_cast<double>(k) * h;
+    table->position.col(k) = merged_position(d, now, s);
+    table->velocity.col(k) = now.velocity;
     table->acceleration.col(k) = d.acceleration(t);
     if (k == cells) break;
-    s = runge_kutta_step(d, t, table->step, s);
+    const Prescribed next = prescribed_at(d, static_cast<double>(k + 1) * h);
+    s = runge_kutta_step(d, now, prescribed_at(d, t + 0.5 * h), next, h, s);
+    now = next;
   }
   if (!table->position.allFinite() || !table->velocity.allFinite() ||
       !table->acceleration.allFinite())

@@ -11,6 +11,7 @@
 #include "control_run.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
 
@@ -60,9 +61,9 @@ void print_text(const ControlArguments& a, const Maneuver& maneuver, const Close
   std::printf("largest translational force %.4g N; largest heading error %.4g rad\n", m.max_force,
               m.max_heading_error);
   if (m.peak_deviation)
-    std::printf(
-        "current: peak deviation %.4g %s, recovery %s\n", *m.peak_deviation, unit.c_str(),
-        m.recovery_time ? (std::to_string(*m.recovery_time) + " s").c_str() : "not within the run");
+    std::printf("current: peak deviation %.4g %s, recovery %s\n", *m.peak_deviation, unit.c_str(),
+                m.recovery_time ? (floquet::format_number(*m.recovery_time, 4) + " s").c_str()
+                                : "not within the run");
   if (!a.out.empty())
     std::printf("run: %s (%zu rows)\n", a.out.c_str(), r.simulation.samples.size());
   if (!a.plot.empty()) std::printf("plot: %s\n", a.plot.c_str());

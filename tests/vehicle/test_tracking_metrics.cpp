@@ -109,6 +109,25 @@ TEST(TrackingMetrics, ResponseThatNeverSettlesHasNoSettlingTime) {
   EXPECT_NEAR(r.rms_error, 0.0, 1e-4);
 }
 
+// A sine tracked exactly but for a ripple at the paddle period: the averaged error is zero, also
+// at the end of the run, where the window is the last whole period (the reference moves within it).
+TEST(TrackingMetrics, MovingReferenceTrackedUpToTheRippleHasNoError) {
+  const auto wanted = [](double t) { return 0.5 * std::sin(2.0 * pi * t / 20.0); };
+  ClosedLoopResult run =
+      run_of([&](double t) { return wanted(t) + 0.05 * std::sin(2.0 * pi * t / 0.5 + 1.0); }, 30.0);
+  Maneuver m = surge_to(0.0, 0.0);
+  m.reference = [&](double t) {
+    aqua::Reference r;
+    r.velocity[0] = wanted(t);
+    return r;
+  };
+  const aqua::TrackingMetrics r = aqua::tracking_metrics(run, m);
+  EXPECT_NEAR(r.final_error, 0.0, 1e-9);
+  // Left: the trapezoidal rule's error on the slow sine, O(Δt²) relative.
+  EXPECT_NEAR(r.rms_error, 0.0, 1e-5);
+  EXPECT_GT(aqua::tracking_metrics(run, m, 0.0).rms_error, 0.03);  // raw: the ripple, 0.05/√2
+}
+
 // A pitch pulse: settles inside [2, 7) and then leaves with the pulse's end; judged on the window.
 TEST(TrackingMetrics, SettleWindowJudgesTheFirstPulseOnly) {
   const double tau = 0.8;

@@ -129,29 +129,28 @@ TrackingMetrics tracking_metrics(const ClosedLoopResult& run, const Maneuver& m,
     throw floquet::InputError("", "tracked", "must index eta or nu (0-11)");
   if (!std::isfinite(averaging_period) || averaging_period < 0.0)
     throw floquet::InputError("", "averaging_period", "must be >= 0 (s)");
-  std::vector<double> t, y, reference;
+  std::vector<double> t, y, deviation;
   TrackingMetrics out;
   for (const TrajectorySample& s : samples) {
     const Reference r = m.reference(s.t);
     t.push_back(s.t);
     y.push_back(s.x[m.tracked]);
-    reference.push_back(tracked_entry(r, m.tracked));
+    deviation.push_back(y.back() - tracked_entry(r, m.tracked));
     out.max_heading_error =
         std::max(out.max_heading_error, std::abs(wrapped(s.x[5] - r.position[5])));
   }
-  const SampledSignal signal(t, y);
-  const std::vector<double> mean = signal.moving_average(averaging_period, t.back());
-  std::vector<double> error(t.size());
+  // The error is averaged as a whole (the tracked variable and its reference over the same
+  // window), so a reference that moves within the window adds no bias at the run's ends.
+  const std::vector<double> error =
+      SampledSignal(t, deviation).moving_average(averaging_period, t.back());
   double sum = 0.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    error[i] = mean[i] - reference[i];
-    sum += error[i] * error[i];
-  }
+  for (double e : error)
+    sum += e * e;
   out.rms_error = std::sqrt(sum / static_cast<double>(t.size()));
   out.final_error = error.back();
   for (const ControlUpdate& u : run.updates)
     out.max_force = std::max(out.max_force, u.force.head<3>().norm());
-  settling_metrics(signal, m, averaging_period, out);
+  settling_metrics(SampledSignal(t, y), m, averaging_period, out);
   disturbance_metrics(t, error, m, out);
   return out;
 }

@@ -48,6 +48,7 @@ floquet_add_gtests(test_linalg unit)
 add_executable(test_periodic
   periodic/test_periodic_matrix.cpp
   periodic/test_model_file.cpp
+  periodic/test_model_file_cost.cpp
   periodic/test_parametric_model.cpp
   periodic/test_monodromy.cpp
   periodic/test_exponents.cpp

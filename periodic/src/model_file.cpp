@@ -61,27 +61,29 @@ std::string matrix_text(const Eigen::MatrixXd& M) {
   return out + "]";
 }
 
-void write_periodic(std::ostringstream& out, const std::string& key, const PeriodicMatrix& P) {
+// `key:` and the matrix's file form, indented by `indent` (the cost block's Q and R by two).
+void write_periodic(std::ostringstream& out, const std::string& key, const PeriodicMatrix& P,
+                    const std::string& indent = "") {
   if (P.form() == PeriodicMatrix::Form::callable)
     throw InputError("", key, "a callable matrix has no file form and cannot be saved");
-  out << key << ":\n";
+  out << indent << key << ":\n";
   if (P.form() == PeriodicMatrix::Form::sampled) {
-    out << "  samples:\n";
+    out << indent << "  samples:\n";
     for (const auto& s : P.samples())
-      out << "    - " << matrix_text(s) << "\n";
-    out << "  interpolation: "
+      out << indent << "    - " << matrix_text(s) << "\n";
+    out << indent << "  interpolation: "
         << (P.interpolation() == Interpolation::trigonometric ? "trigonometric"
                                                               : "piecewise-constant")
         << "\n";
     return;
   }
-  out << "  constant: " << matrix_text(P.constant_term()) << "\n";
+  out << indent << "  constant: " << matrix_text(P.constant_term()) << "\n";
   if (!P.harmonics().empty()) {
-    out << "  harmonics:\n";
+    out << indent << "  harmonics:\n";
     for (const Harmonic& h : P.harmonics()) {
-      out << "    - order: " << h.order << "\n";
-      out << "      cos: " << matrix_text(h.cos) << "\n";
-      out << "      sin: " << matrix_text(h.sin) << "\n";
+      out << indent << "    - order: " << h.order << "\n";
+      out << indent << "      cos: " << matrix_text(h.cos) << "\n";
+      out << indent << "      sin: " << matrix_text(h.sin) << "\n";
     }
   }
 }
@@ -122,6 +124,11 @@ std::string format_model(const Model& model) {
   write_periodic(out, "A", model.A);
   if (model.B) write_periodic(out, "B", *model.B);
   if (model.C) write_periodic(out, "C", *model.C);
+  if (model.cost) {
+    out << "cost:\n";
+    write_periodic(out, "Q", model.cost->Q, "  ");
+    if (model.cost->R) write_periodic(out, "R", *model.cost->R, "  ");
+  }
   return out.str();
 }
 

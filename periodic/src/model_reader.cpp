@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
 
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/internal/yaml_reader.hpp"
 
 namespace floquet::detail {
@@ -133,7 +135,7 @@ class ModelReader : public YamlReader {
       fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
     require_keys(root, "",
                  {"format", "name", "period", "omega", "parameters", "states", "inputs", "outputs",
-                  "A", "B", "C"});
+                  "A", "B", "C", "cost"});
 
     Model m;
     if (root["name"]) m.name = text(root["name"], "name");
@@ -148,11 +150,78 @@ class ModelReader : public YamlReader {
     const Eigen::Index n = m.A.rows();
     if (root["B"]) m.B = periodic(root["B"], "B", m.period, n, -1, true);
     if (root["C"]) m.C = periodic(root["C"], "C", m.period, -1, n, true);
+    if (root["cost"]) m.cost = cost(root["cost"], m);
     signal_names(root, m);
     return m;
   }
 
  private:
+  // cost: {Q: n×n, R: m×m}; R is required exactly when the model has B (m = its columns).
+  ModelCost cost(const YAML::Node& node, const Model& m) const {
+    if (!node.IsMap()) fail(node, "cost", "expected a mapping with Q and R, got " + kind(node));
+    require_keys(node, "cost", {"Q", "R"});
+    const Eigen::Index n = m.A.rows();
+    if (!node["Q"]) fail(node, "cost.Q", "missing (the state weight, " + shape(n, n) + ")");
+    ModelCost c;
+    c.Q = periodic(node["Q"], "cost.Q", m.period, n, n, true);
+    check_definite(node["Q"], "cost.Q", c.Q, false);
+    if (!m.B) {
+      if (node["R"]) fail(node["R"], "cost.R", "an input weight needs a B matrix");
+      return c;
+    }
+    const Eigen::Index inputs = m.B->cols();
+    if (!node["R"])
+      fail(node, "cost.R",
+           "missing (the input weight, " + shape(inputs, inputs) + ", as B has " +
+               std::to_string(inputs) + " columns)");
+    c.R = periodic(node["R"], "cost.R", m.period, inputs, inputs, true);
+    check_definite(node["R"], "cost.R", *c.R, true);
+    return c;
+  }
+
+  static std::string shape(Eigen::Index rows, Eigen::Index cols) {
+    return std::to_string(rows) + "x" + std::to_string(cols);
+  }
+
+  // A weight must be symmetric and positive (semi)definite at every instant; it is checked at
+  // every sample and, for a harmonic series, on a uniform grid of 8 (K + 1) instants (K the
+  // highest order), so that the check is exact for the constant and piecewise-constant forms; the
+  // message names the instant of the smallest eigenvalue.
+  void check_definite(const YAML::Node& at, const std::string& field, const PeriodicMatrix& W,
+                      bool strictly) const {
+    std::vector<double> times;
+    if (!W.samples().empty())
+      for (std::size_t j = 0; j < W.samples().size(); ++j)
+        times.push_back(W.period() * static_cast<double>(j) / W.samples().size());
+    if (W.interpolation() != Interpolation::piecewise_constant || W.samples().empty()) {
+      const int count = 8 * (W.highest_order() + 1);
+      for (int j = 0; j < (W.highest_order() > 0 ? count : 1); ++j)
+        times.push_back(W.period() * j / count);
+    }
+    double smallest = std::numeric_limits<double>::infinity(), worst_time = 0.0, scale = 0.0;
+    for (double t : times) {
+      const Eigen::MatrixXd M = W(t);
+      const double size = std::max(M.norm(), std::numeric_limits<double>::min());
+      if ((M - M.transpose()).norm() > 1e-12 * size)
+        fail(at, field, "must be symmetric" + at_time(t, W));
+      const double lowest =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly)
+              .eigenvalues()
+              .minCoeff();
+      if (lowest < smallest) smallest = lowest, worst_time = t, scale = size;
+    }
+    if (strictly ? !(smallest > 0.0) : smallest < -1e-12 * scale)
+      fail(at, field,
+           std::string("must be positive ") + (strictly ? "definite" : "semidefinite") +
+               at_time(worst_time, W) + ": smallest eigenvalue " + format_number(smallest));
+  }
+
+  static std::string at_time(double t, const PeriodicMatrix& W) {
+    return W.form() == PeriodicMatrix::Form::harmonic && W.highest_order() == 0
+               ? std::string()
+               : " (at t = " + format_number(t) + " s)";
+  }
+
   // states, inputs, outputs: unique names, one per state, column of B, row of C.
   void signal_names(const YAML::Node& root, Model& m) const {
     const Eigen::Index n = m.A.rows();

@@ -116,6 +116,10 @@ Model ParametricModel::instantiate(const std::vector<double>& values) const {
   if (has_expressions(e, "A")) m.A = with_values(impl.base.A, "A", e, entries);
   if (m.B && has_expressions(e, "B")) m.B = with_values(*impl.base.B, "B", e, entries);
   if (m.C && has_expressions(e, "C")) m.C = with_values(*impl.base.C, "C", e, entries);
+  if (m.cost && has_expressions(e, "cost.Q"))
+    m.cost->Q = with_values(impl.base.cost->Q, "cost.Q", e, entries);
+  if (m.cost && m.cost->R && has_expressions(e, "cost.R"))
+    m.cost->R = with_values(*impl.base.cost->R, "cost.R", e, entries);
   return m;
 }
 

@@ -41,6 +41,11 @@ inline void expect_same(const Model& a, const Model& b) {
   if (a.B) expect_same(*a.B, *b.B);
   ASSERT_EQ(a.C.has_value(), b.C.has_value());
   if (a.C) expect_same(*a.C, *b.C);
+  ASSERT_EQ(a.cost.has_value(), b.cost.has_value());
+  if (!a.cost) return;
+  expect_same(a.cost->Q, b.cost->Q);
+  ASSERT_EQ(a.cost->R.has_value(), b.cost->R.has_value());
+  if (a.cost->R) expect_same(*a.cost->R, *b.cost->R);
 }
 
 }  // namespace floquet::testing

@@ -11,6 +11,13 @@
 
 namespace floquet {
 
+// The optional `cost:` block: the weights of the quadratic cost ∫ xᵀQ(t)x + uᵀR(t)u dt of the
+// periodic LQR, and the Q of the periodic Lyapunov equations.
+struct ModelCost {
+  PeriodicMatrix Q;                 // n×n, symmetric positive semidefinite
+  std::optional<PeriodicMatrix> R;  // m×m, symmetric positive definite; given exactly when B is
+};
+
 struct Model {
   std::string name;
   double period = 1.0;  // P (s)
@@ -21,10 +28,13 @@ struct Model {
   PeriodicMatrix A;                 // n×n
   std::optional<PeriodicMatrix> B;  // n×m
   std::optional<PeriodicMatrix> C;  // p×n
+  std::optional<ModelCost> cost;    // the `cost:` block, when the file has one
 };
 
 // Loads and fully validates a model file. Throws InputError naming the file, the key path
-// (e.g. "A.harmonics[1].cos") and, where known, the line. Matrix Market references are resolved
+// (e.g. "A.harmonics[1].cos") and, where known, the line; the cost weights must be symmetric, Q
+// positive semidefinite and R positive definite at every sample, or on a grid finer than the
+// highest harmonic (docs/model-format.md, "cost"). Matrix Market references are resolved
 // relative to the model file's folder.
 Model load_model(const std::filesystem::path& path);
 

@@ -1,0 +1,6 @@
+format: floquet-model/1
+period: 3.141592653589793
+A:
+  constant: [[0, 1], [-1, 0]]
+B: [[0], [1]]
+cost: [[1, 0], [0, 1]]

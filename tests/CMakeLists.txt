@@ -75,7 +75,7 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning)
 
-add_executable(test_cli tools/test_cli.cpp)
+add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp)
 target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE

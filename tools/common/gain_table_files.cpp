@@ -33,9 +33,14 @@ void write_table_check(JsonWriter& w, const PlacementResult& r) {
 }  // namespace
 
 std::string gain_table_csv(const Model& model, const PlacementResult& r) {
+  return gain_table_csv(model, r.grid_times, r.gains);
+}
+
+std::string gain_table_csv(const Model& model, const std::vector<double>& times,
+                           const std::vector<Eigen::MatrixXd>& gains) {
   std::ostringstream out;
   out << "phase_rad,t_s";
-  const Eigen::Index inputs = r.gains.front().rows(), states = r.gains.front().cols();
+  const Eigen::Index inputs = gains.front().rows(), states = gains.front().cols();
   for (Eigen::Index i = 0; i < inputs; ++i)
     for (Eigen::Index j = 0; j < states; ++j) {
       const std::string input = model.inputs.empty() ? std::to_string(i) : model.inputs[i];
@@ -43,12 +48,12 @@ std::string gain_table_csv(const Model& model, const PlacementResult& r) {
       out << ",K(" << input << "|" << state << ")";
     }
   out << "\n";
-  for (std::size_t k = 0; k < r.gains.size(); ++k) {
-    out << number_text(2.0 * std::acos(-1.0) * r.grid_times[k] / model.period) << ","
-        << number_text(r.grid_times[k]);
+  for (std::size_t k = 0; k < gains.size(); ++k) {
+    out << number_text(2.0 * std::acos(-1.0) * times[k] / model.period) << ","
+        << number_text(times[k]);
     for (Eigen::Index i = 0; i < inputs; ++i)
       for (Eigen::Index j = 0; j < states; ++j)
-        out << "," << number_text(r.gains[k](i, j));
+        out << "," << number_text(gains[k](i, j));
     out << "\n";
   }
   return out.str();

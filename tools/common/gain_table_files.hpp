@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
@@ -15,6 +16,10 @@
 namespace floquet::cli {
 
 std::string gain_table_csv(const Model& model, const PlacementResult& result);
+// The same CSV from any table: gains[k] = K(times[k]) (inputs × states), times in s (`floquet
+// lqr`).
+std::string gain_table_csv(const Model& model, const std::vector<double>& times,
+                           const std::vector<Eigen::MatrixXd>& gains);
 std::string gain_table_sidecar_json(const Model& model, const PlacementRequest& request,
                                     const PlacementResult& result);
 

@@ -31,4 +31,14 @@ Action add_linearize_command(CLI::App& app);
 //  [--threads N] --out CHART.csv [--plot CHART.png]` (under mpirun: split across the ranks)
 Action add_chart_command(CLI::App& app);
 
+// `floquet lqr MODEL --out GAINS.csv [--phases auto|N] [--steps N] [--method M]`
+Action add_lqr_command(CLI::App& app);
+
+// `floquet lyapunov MODEL --out X.json [--form observability|controllability] [--steps N]
+//  [--method M]`
+Action add_lyapunov_command(CLI::App& app);
+
+// `floquet h2norm MODEL [--json] [--steps N] [--method M]`
+Action add_h2norm_command(CLI::App& app);
+
 }  // namespace floquet::cli

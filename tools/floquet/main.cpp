@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
                        {"factors", add_factors_command(app)},
                        {"place", add_place_command(app)},
                        {"linearize", add_linearize_command(app)},
-                       {"chart", add_chart_command(app)}},
+                       {"chart", add_chart_command(app)},
+                       {"lqr", add_lqr_command(app)},
+                       {"lyapunov", add_lyapunov_command(app)},
+                       {"h2norm", add_h2norm_command(app)}},
                       "floquet");
 }

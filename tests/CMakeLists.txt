@@ -86,7 +86,9 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli floquet)
 floquet_add_gtests(test_cli cli)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
-  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest)
+  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest
+  LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
+  LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput)
 
 add_executable(test_vehicle
   vehicle/test_params.cpp

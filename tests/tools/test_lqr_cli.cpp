@@ -196,6 +196,42 @@ TEST(LqrCli, WithoutACostBlockTheWeightsAreIdentityWithAWarning) {
       std::string::npos);
 }
 
+// rot(2t) S rot(2t)ᵀ for a symmetric 2×2 S as the file's harmonic form (Ω = 2 rad/s).
+std::string rotated_symmetric(const MatrixXd& S) {
+  const double a = S(0, 0) - S.trace() / 2, b = S(0, 1);
+  return "{constant: " + matrix_text(S.trace() / 2 * MatrixXd::Identity(2, 2)) +
+         ", harmonics: [{order: 2, cos: " + matrix_text(MatrixXd{{a, b}, {b, -a}}) +
+         ", sin: " + matrix_text(MatrixXd{{b, -a}, {-a, -b}}) + "}]}";
+}
+
+TEST(LqrCli, TimeVaryingCostBlockGivesTheRotatedLtiSolution) {
+  // The Johansson data with Q₀ = [2 0.5; 0.5 1], R = 2: the cost block's Q(t) = P Q₀ Pᵀ is a
+  // second-harmonic series; X(t) = P X_lti Pᵀ, closed loop eig(A − B R⁻¹ Bᵀ X_lti).
+  TemporaryFolder folder;
+  const MatrixXd A{{1.0, 0.5}, {3.0, 5.0}}, B{{3.0}, {1.0}}, Q{{2.0, 0.5}, {0.5, 1.0}},
+      R = MatrixXd::Constant(1, 1, 2.0);
+  std::string text = slurp(examples_dir() / "johansson-lqr.yaml");
+  text.erase(text.find("cost:"));
+  text += "cost:\n  Q: " + rotated_symmetric(Q) + "\n  R: [[2]]\n";
+  const std::string model = write_text(folder.path() / "weighted.yaml", text);
+  const std::string csv = (folder.path() / "gains.csv").string();
+  const CliRun r = floquet_cli({"lqr", model, "--out", csv, "--phases", "16"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::string json = slurp((folder.path() / "gains.json").string());
+  const MatrixXd Xref = care(A, B, Q, R);
+  EXPECT_LT(sample_error(json, Xref, 64), 1e-8);
+  const Eigen::VectorXcd want =
+      Eigen::EigenSolver<MatrixXd>(A - B * R.inverse() * B.transpose() * Xref).eigenvalues();
+  const std::vector<double> got = numbers_after(json, "closed_loop", 4);
+  ASSERT_EQ(got.size(), 4u);
+  ASSERT_EQ(want.imag().cwiseAbs().maxCoeff(), 0.0);  // a real pair, compared sorted
+  EXPECT_NEAR(std::min(got[0], got[2]), want.real().minCoeff(), 1e-8);
+  EXPECT_NEAR(std::max(got[0], got[2]), want.real().maxCoeff(), 1e-8);
+  EXPECT_NE(json.find("\"phase_choice\": \"given\""), std::string::npos);
+  EXPECT_LT(numbers_after(json, "largest_relative_deviation", 1).at(0), 1e-9);
+}
+
 TEST(LyapunovCli, RotatedLtiGramiansAreTheCarriedLtiSolutions) {
   TemporaryFolder folder;
   const RotatedLti sys;

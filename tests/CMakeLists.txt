@@ -48,6 +48,7 @@ floquet_add_gtests(test_linalg unit)
 add_executable(test_periodic
   periodic/test_periodic_matrix.cpp
   periodic/test_model_file.cpp
+  periodic/test_model_file_cost.cpp
   periodic/test_parametric_model.cpp
   periodic/test_monodromy.cpp
   periodic/test_exponents.cpp
@@ -74,7 +75,7 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning)
 
-add_executable(test_cli tools/test_cli.cpp)
+add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp)
 target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
@@ -85,7 +86,9 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli floquet)
 floquet_add_gtests(test_cli cli)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
-  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest)
+  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest
+  LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
+  LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput)
 
 add_executable(test_vehicle
   vehicle/test_params.cpp
@@ -99,7 +102,8 @@ add_executable(test_vehicle
   vehicle/test_periodic_vehicle.cpp
   vehicle/test_maneuvers.cpp
   vehicle/test_tracking_metrics.cpp
-  vehicle/test_controllers.cpp)
+  vehicle/test_controllers.cpp
+  vehicle/test_paddle_force_map.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")

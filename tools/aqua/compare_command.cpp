@@ -162,7 +162,7 @@ int run(const CompareArguments& a) {
   std::vector<std::unique_ptr<Controller>> controllers;
   for (const std::string& name : controller_list(a.controllers))
     controllers.push_back(make_controller(name, parameters, settings));
-  const std::optional<ThrustMap> map = control_thrust_map(parameters, a.run);  // one for all
+  const std::optional<PaddleForceMap> map = control_force_map(parameters, a.run);  // one for all
   std::vector<ControllerRun> runs;
   for (const auto& controller : controllers) {
     ControllerRun r;

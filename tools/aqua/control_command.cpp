@@ -89,7 +89,7 @@ int run(const ControlArguments& a) {
   const Maneuver maneuver = chosen_maneuver(a.run, parameters);
   const std::unique_ptr<Controller> controller =
       make_controller(a.controller, parameters, controller_settings(a.run));
-  const std::optional<ThrustMap> map = control_thrust_map(parameters, a.run);
+  const std::optional<PaddleForceMap> map = control_force_map(parameters, a.run);
   const ClosedLoopResult r =
       fly(parameters, map, *controller, maneuver, closed_loop_options(a.run, maneuver, ""));
   const TrackingMetrics m = tracking_metrics(r, maneuver);

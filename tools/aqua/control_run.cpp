@@ -26,9 +26,10 @@ void add_control_run_options(CLI::App& command, ControlRunArguments& a) {
                    "model; for debugging a controller)");
   command
       .add_option("--pid-gains", a.pid_gains,
-                  "simulation (thesis Table 4-2, default) or experiment (Table 4-5: attitude "
-                  "only, no integral)")
-      ->check(CLI::IsMember({"simulation", "experiment"}));
+                  "model (thesis Table 4-2 retuned for this vehicle model, default), simulation "
+                  "(Table 4-2 as printed; unstable through our paddles) or experiment (Table "
+                  "4-5: attitude only, no integral)")
+      ->check(CLI::IsMember({"model", "simulation", "experiment"}));
 }
 
 void check_control_run_arguments(const ControlRunArguments& a) {
@@ -47,7 +48,9 @@ Maneuver chosen_maneuver(const ControlRunArguments& a, const VehicleParameters& 
 
 ControllerSettings controller_settings(const ControlRunArguments& a) {
   ControllerSettings s;
-  s.gains = a.pid_gains == "experiment" ? thesis_experiment_gains() : thesis_simulation_gains();
+  s.gains = a.pid_gains == "experiment"   ? thesis_experiment_gains()
+            : a.pid_gains == "simulation" ? thesis_simulation_gains()
+                                          : aqua_model_gains();
   s.linear.model = a.model;
   return s;
 }
@@ -68,15 +71,15 @@ ClosedLoopOptions closed_loop_options(const ControlRunArguments& a, const Maneuv
   return o;
 }
 
-std::optional<ThrustMap> control_thrust_map(const VehicleParameters& parameters,
-                                            const ControlRunArguments& a) {
+std::optional<PaddleForceMap> control_force_map(const VehicleParameters& parameters,
+                                                const ControlRunArguments& a) {
   if (a.ideal_force) return std::nullopt;
-  ThrustMapOptions options;
+  PaddleForceMapOptions options;
   options.paddle.motor = motor_model(a.model);
-  return ThrustMap(parameters, options);
+  return PaddleForceMap(parameters, options);
 }
 
-ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<ThrustMap>& map,
+ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<PaddleForceMap>& map,
                      const Controller& controller, const Maneuver& maneuver,
                      const ClosedLoopOptions& options) {
   return map ? run_closed_loop(parameters, *map, controller, maneuver, options)

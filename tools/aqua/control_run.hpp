@@ -11,7 +11,7 @@
 
 #include "aqua/closed_loop.hpp"
 #include "aqua/maneuvers.hpp"
-#include "aqua/thrust_map.hpp"
+#include "aqua/paddle_force_map.hpp"
 #include "aqua/tracking_metrics.hpp"
 #include "commands.hpp"
 #include "controller_choice.hpp"
@@ -44,13 +44,13 @@ ControllerSettings controller_settings(const ControlRunArguments& arguments);
 ClosedLoopOptions closed_loop_options(const ControlRunArguments& arguments,
                                       const Maneuver& maneuver, const std::string& tag);
 
-// The reverse model's thrust map for the chosen motor (built once, ~1 s); none in ideal-force
+// The reverse model's force map for the chosen motor (built once, ~2 s); none in ideal-force
 // mode, which needs no paddles.
-std::optional<ThrustMap> control_thrust_map(const VehicleParameters& parameters,
-                                            const ControlRunArguments& arguments);
+std::optional<PaddleForceMap> control_force_map(const VehicleParameters& parameters,
+                                                const ControlRunArguments& arguments);
 
 // run_closed_loop on the map, or without one in ideal-force mode.
-ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<ThrustMap>& map,
+ClosedLoopResult fly(const VehicleParameters& parameters, const std::optional<PaddleForceMap>& map,
                      const Controller& controller, const Maneuver& maneuver,
                      const ClosedLoopOptions& options);
 

@@ -18,7 +18,8 @@ namespace aqua::cli {
 // (linearize_vehicle at `linear.speed`, 0.5 m/s as in the thesis's §4.1.3–4.1.4), so a factory
 // can build it only when one of them is asked for.
 struct ControllerSettings {
-  PidGains gains = thesis_simulation_gains();  // Table 4-2 (or 4-5, --pid-gains experiment)
+  PidGains gains =
+      aqua_model_gains();  // Table 4-2 retuned (--pid-gains model|simulation|experiment)
   LinearModelArguments linear = [] {
     LinearModelArguments a;
     a.speed = 0.5;

@@ -21,12 +21,14 @@ namespace aqua::cli {
 
 struct ControlRunArguments {
   ModelOptions model;
-  std::string maneuver;                  // --maneuver NAME
-  std::string reference;                 // --reference FILE (control only)
-  double duration = 0.0;                 // 0: the maneuver's own (s)
-  double update_interval = 0.05;         // (s), §4.1
-  bool ideal_force = false;              // f straight to the body
-  std::string pid_gains = "simulation";  // simulation (Table 4-2) | experiment (Table 4-5)
+  std::string maneuver;           // --maneuver NAME
+  std::string reference;          // --reference FILE
+  double duration = 0.0;          // 0: the maneuver's own (s)
+  double update_interval = 0.05;  // (s), §4.1
+  bool ideal_force = false;       // f straight to the body
+  // model (Table 4-2 retuned for our vehicle model, aqua_model_gains) | simulation (Table 4-2) |
+  // experiment (Table 4-5)
+  std::string pid_gains = "model";
 };
 
 // --duration, --update-interval, --ideal-force, --pid-gains and the model options.

@@ -110,7 +110,8 @@ floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.Simulated
   AquaThrustMap.MatchesTheForwardModelBetweenNodes
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
-  VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple)
+  VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple
+  ClosedLoop.Table42GainsLoseTheAttitudeThroughThePaddlesTheRetunedGainsHoldIt)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
 target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})

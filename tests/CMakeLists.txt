@@ -100,6 +100,8 @@ add_executable(test_vehicle
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
   vehicle/test_periodic_vehicle.cpp
+  vehicle/test_maneuvers.cpp
+  vehicle/test_tracking_metrics.cpp
   vehicle/test_controllers.cpp
   vehicle/test_paddle_force_map.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
@@ -127,7 +129,9 @@ floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
 floquet_mark_slow(cli AquaCli.ThrustAndReverseJson AquaCli.BadInputExitsTwoWithOneLineAndNoOutputFile
   AquaCli.LinearizeThenGainsPlaceTheRequestedExponents
-  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex)
+  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex
+  AquaCli.ControlThroughThePaddles AquaCli.ControlAndComparePlotsArePngFiles
+  AquaCli.ControlAndCompareRejectBadInputWithOneLineAndNoFiles)
 
 # floquet chart through the program (and mpirun when OpenMPI is installed).
 add_executable(test_chart_cli tools/test_chart_cli.cpp)

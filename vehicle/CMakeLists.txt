@@ -19,6 +19,10 @@ add_library(floquet_vehicle
   src/straight_swim.cpp
   src/periodic_vehicle.cpp
   src/vehicle_linearization.cpp
+  src/reference_table.cpp
+  src/maneuvers.cpp
+  src/reference_file.cpp
+  src/tracking_metrics.cpp
   src/controllers/pid.cpp
   src/controllers/model_based.cpp
   src/closed_loop.cpp

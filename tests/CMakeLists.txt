@@ -97,7 +97,8 @@ add_executable(test_vehicle
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
   vehicle/test_periodic_vehicle.cpp
-  vehicle/test_controllers.cpp)
+  vehicle/test_controllers.cpp
+  vehicle/test_miac.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")

@@ -20,6 +20,7 @@ add_library(floquet_vehicle
   src/vehicle_linearization.cpp
   src/controllers/pid.cpp
   src/controllers/model_based.cpp
+  src/controllers/miac.cpp src/controllers/miac_tuning.cpp
   src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)

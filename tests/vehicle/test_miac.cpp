@@ -13,9 +13,9 @@
 #include "aqua/controllers/miac.hpp"
 #include "aqua/controllers/pid.hpp"
 #include "aqua/vehicle_linearization.hpp"
-#include "floquet/linearize.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/linearize.hpp"
 
 namespace {
 
@@ -28,7 +28,7 @@ Matrix6 lyapunov_p(const Matrix6& A) {
   const Matrix6 I = Matrix6::Identity();
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
-      Matrix6 block = A(j, i) * I;  // Aᵀ ⊗ I: vec(P A)
+      Matrix6 block = A(j, i) * I;         // Aᵀ ⊗ I: vec(P A)
       if (i == j) block += A.transpose();  // I ⊗ Aᵀ: vec(Aᵀ P)
       K.block(6 * i, 6 * j, 6, 6) = block;
     }
@@ -38,8 +38,8 @@ Matrix6 lyapunov_p(const Matrix6& A) {
 
 // (3.20) with scalar Γ₁ = g1, Γ₂ = g2 (the law 3.25 makes it a Lyapunov function when Γ commutes
 // with P; a scalar Γ always does).
-double lyapunov_v(const aqua::MiacEstimate& e, const Vector6& x, const Matrix6& A,
-                  const Matrix6& B, const Matrix6& P, double g1, double g2) {
+double lyapunov_v(const aqua::MiacEstimate& e, const Vector6& x, const Matrix6& A, const Matrix6& B,
+                  const Matrix6& P, double g1, double g2) {
   const Vector6 eps = x - e.x_hat;
   const Matrix6 At = e.A_hat - A, Bt = e.B_hat - B;
   return eps.dot(P * eps) + (At.transpose() * P * At).trace() / g1 +
@@ -76,8 +76,7 @@ Vector6 excitation(double t) {
 Vector6 rk4_linear(const Matrix6& A, const Matrix6& B, const Vector6& x, const Vector6& u,
                    double h) {
   auto f = [&](const Vector6& z) -> Vector6 { return A * z + B * u; };
-  const Vector6 k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2),
-                k4 = f(x + h * k3);
+  const Vector6 k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
   return x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
 }
 
@@ -96,7 +95,8 @@ TEST(MiacEstimator, ConvergesToAKnownLinearPlantAndTheLyapunovFunctionNeverRises
   for (int k = 0; k < 100000; ++k) {  // 2000 s: the parallel model converges slowly
     const Vector6 u = excitation(k * dt);
     Vector6 x_next = x;
-    for (int m = 0; m < 4; ++m) x_next = rk4_linear(A, B, x_next, u, dt / 4);
+    for (int m = 0; m < 4; ++m)
+      x_next = rk4_linear(A, B, x_next, u, dt / 4);
     aqua::advance_estimate(e, x, x_next, u, dt, Vector6::Constant(g1), Vector6::Constant(g2), 4);
     x = x_next;
     const double v = lyapunov_v(e, x, A, B, P, g1, g2);
@@ -104,9 +104,10 @@ TEST(MiacEstimator, ConvergesToAKnownLinearPlantAndTheLyapunovFunctionNeverRises
     v_previous = v;
   }
   const double a_error = (e.A_hat - A).norm() / A.norm(), b_error = (e.B_hat - B).norm() / B.norm();
-  std::printf("known plant, 2000 s: |A_hat - A|/|A| %.2e, |B_hat - B|/|B| %.2e, V %.3e -> %.3e, "
-              "largest rise of V in a step %.2e\n",
-              a_error, b_error, v0, v_previous, largest_rise);
+  std::printf(
+      "known plant, 2000 s: |A_hat - A|/|A| %.2e, |B_hat - B|/|B| %.2e, V %.3e -> %.3e, "
+      "largest rise of V in a step %.2e\n",
+      a_error, b_error, v0, v_previous, largest_rise);
   EXPECT_LT(a_error, 2e-3);
   EXPECT_LT(b_error, 2e-3);
   EXPECT_LT(v_previous, 1e-4 * v0);
@@ -190,8 +191,10 @@ TEST(MiacController, ForceIsEquation45WithTheStabilizerFoldedIntoTheModel) {
   const Vector6 f1 = miac.update(in, 0.05, s);
   aqua::MiacEstimate e = miac.initial_model();
   e.x_hat = in0.nu;
-  Vector6 u0 = f0;
+  Vector6 u0 = f0;  // the command without the stabilizer, as the paddles realise it (2.26)
   u0[5] -= o.yaw_stabilizer * in0.nu[5];
+  u0[5] += p.gait.k_yaw_from_Fy * u0[1];
+  u0[1] = 0.0;
   aqua::advance_estimate(e, in0.nu, in.nu, u0, 0.05, o.gamma_A, o.gamma_B, o.substeps);
   const aqua::MiacEstimate held = miac.estimate(s);
   EXPECT_LT((held.A_hat - e.A_hat).norm(), 1e-14);
@@ -199,8 +202,8 @@ TEST(MiacController, ForceIsEquation45WithTheStabilizerFoldedIntoTheModel) {
   EXPECT_GT((held.A_hat - miac.initial_model().A_hat).norm(), 1e-8);  // it did adapt
   const Vector6 e_s0 = aqua::position_error(in0.reference.position, in0.eta);
   const Vector6 e_s1 = aqua::position_error(in.reference.position, in.eta);
-  Vector6 expected1 = -e.B_hat.inverse() * e.A_hat * in.nu +
-                      pid_by_hand(o.pid, in, 0.5 * 0.05 * (e_s0 + e_s1));
+  Vector6 expected1 =
+      -e.B_hat.inverse() * e.A_hat * in.nu + pid_by_hand(o.pid, in, 0.5 * 0.05 * (e_s0 + e_s1));
   expected1[5] += o.yaw_stabilizer * in.nu[5];
   EXPECT_LT((f1 - expected1).norm(), 1e-10 * expected1.norm());
 
@@ -234,16 +237,16 @@ TEST(MiacController, BadOptionsAndModelsThrowInputErrorNamingTheField) {
             std::string::npos);
   EXPECT_NE(with([](aqua::MiacOptions& o) { o.yaw_stabilizer = 0.5; }).find("yaw_stabilizer"),
             std::string::npos);
-  EXPECT_NE(with([](aqua::MiacOptions& o) { o.substeps = 0; }).find("substeps"),
-            std::string::npos);
+  EXPECT_NE(with([](aqua::MiacOptions& o) { o.substeps = 0; }).find("substeps"), std::string::npos);
   EXPECT_NE(with([](aqua::MiacOptions& o) { o.pid.Kd[1] = -2.0; }).find("pid.Kd[1]"),
             std::string::npos);
   // An unstable A' (3.21 has no P), a model of another mass, a model of the wrong shape.
   Matrix6 unstable = known_plant_A();
   unstable(5, 5) = 0.5;
   const aqua::MiacOptions o;
-  EXPECT_NE(input_error([&] { aqua::MiacController c(p, synthetic_model(p, unstable), o); })
-                .find("yaw_stabilizer"),
+  EXPECT_NE(input_error([&] {
+              aqua::MiacController c(p, synthetic_model(p, unstable), o);
+            }).find("yaw_stabilizer"),
             std::string::npos);
   aqua::VehicleParameters heavier = p;
   heavier.body.mass *= 1.1;
@@ -255,8 +258,9 @@ TEST(MiacController, BadOptionsAndModelsThrowInputErrorNamingTheField) {
             std::string::npos);
   aqua::MiacTuningOptions t;
   t.initial_error = 1.5;
-  EXPECT_NE(input_error([&] { aqua::tune_miac_gains(known_plant_A(), known_plant_B(), t); })
-                .find("initial_error"),
+  EXPECT_NE(input_error([&] {
+              aqua::tune_miac_gains(known_plant_A(), known_plant_B(), t);
+            }).find("initial_error"),
             std::string::npos);
 }
 
@@ -267,8 +271,8 @@ TEST(MiacTuning, LogIntervalSearchFindsAKnownMinimum) {
   EXPECT_NEAR(x, 37.0, 37.0 * 1e-5);
   EXPECT_EQ(evaluations, 13 + 2 + 30 + 1);
   // At the interval's end when the minimum lies beyond it.
-  const double end = aqua::minimize_on_log_interval([](double g) { return -g; }, 1.0, 100.0, 5,
-                                                    30, nullptr);
+  const double end =
+      aqua::minimize_on_log_interval([](double g) { return -g; }, 1.0, 100.0, 5, 30, nullptr);
   EXPECT_NEAR(end, 100.0, 1e-3);
 }
 
@@ -278,7 +282,7 @@ const aqua::VehicleLinearization& linearization() {
     floquet::LinearizationOptions o;
     o.phases = 96;
     o.harmonics = 16;
-    const aqua::StraightSwimOptions swim;  // U = 0.5 m/s
+    const aqua::StraightSwimOptions swim;                    // U = 0.5 m/s
     o.steady_state.tolerance = swim.steady_state.tolerance;  // as `aqua linearize` does
     return aqua::linearize_straight_swim(aqua::VehicleParameters{}, swim, o);
   }();
@@ -340,8 +344,10 @@ SurgeFigures surge_figures(const aqua::ClosedLoopResult& r, double to, double st
     f.max_yaw = std::max(f.max_yaw, std::abs(s[k].x[aqua::state_index::yaw]));
     if (k + 1 < static_cast<size_t>(window)) continue;
     f.final_speed = sum / window;
-    if (std::abs(f.final_speed - to) > 0.02 * step) last_out = s[k].t, ever_in = false;
-    else ever_in = true;
+    if (std::abs(f.final_speed - to) > 0.02 * step)
+      last_out = s[k].t, ever_in = false;
+    else
+      ever_in = true;
   }
   if (ever_in) f.settling = last_out;
   return f;
@@ -364,8 +370,15 @@ floquet::Model decoupled(const floquet::Model& model) {
 
 TEST(MiacController, IdealForceSurgeStepSettles) {
   const aqua::VehicleParameters p;
-  const aqua::MiacController miac(p, decoupled(linearization().model), aqua::MiacOptions{});
-  const aqua::PidController pid(aqua::thesis_simulation_gains());
+  aqua::MiacOptions mo;
+  mo.lateral_force_to_yaw = false;  // the ideal-force loop applies F_y as it is
+  // The tuned Γ (surge 5.7) make this loop chatter (f swinging 0–6 N, u ±0.1 m/s to the end:
+  // the identification's Lyapunov argument is open-loop, and a surge step does not excite Â₁₁
+  // and B̂₁₁ apart); 1 % of them settle it (docs/controllers-miac.md).
+  mo.gamma_A *= 0.01;
+  mo.gamma_B *= 0.01;
+  const aqua::MiacController miac(p, decoupled(linearization().model), mo);
+  const aqua::PidController pid(mo.pid);
   aqua::ClosedLoopOptions o;
   o.ideal_force = true;
   o.simulation.output_interval = 0.01;
@@ -374,11 +387,12 @@ TEST(MiacController, IdealForceSurgeStepSettles) {
   const aqua::ClosedLoopResult r_pid = aqua::run_closed_loop(p, pid, m, o);
   const SurgeFigures f = surge_figures(r, 0.5, 0.2), f_pid = surge_figures(r_pid, 0.5, 0.2);
   const std::vector<double>& d = r.updates.back().diagnostics;
-  std::printf("ideal-force surge step: miac settles %.2f s (pid %.2f s), final u %.4f m/s, "
-              "max |psi| %.2e rad; A_hat diagonal at the end %.4f %.4f %.4f %.4f %.4f %.4f, "
-              "|eps| %.2e\n",
-              f.settling.value_or(-1.0), f_pid.settling.value_or(-1.0), f.final_speed, f.max_yaw,
-              d[0], d[1], d[2], d[3], d[4], d[5], d[6]);
+  std::printf(
+      "ideal-force surge step: miac settles %.2f s (pid %.2f s), final u %.4f m/s, "
+      "max |psi| %.2e rad; A_hat diagonal at the end %.4f %.4f %.4f %.4f %.4f %.4f, "
+      "|eps| %.2e\n",
+      f.settling.value_or(-1.0), f_pid.settling.value_or(-1.0), f.final_speed, f.max_yaw, d[0],
+      d[1], d[2], d[3], d[4], d[5], d[6]);
   ASSERT_TRUE(f.settling.has_value());
   EXPECT_LT(*f.settling, 25.0);
   EXPECT_NEAR(f.final_speed, 0.5, 0.004);

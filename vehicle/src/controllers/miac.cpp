@@ -39,8 +39,7 @@ MiacEstimate unpack(const Eigen::VectorXd& s) {
 bool positive_entries(const Vector6& v, const char* name, floquet::OptionsCheck& check) {
   for (int i = 0; i < 6; ++i)
     check.require(std::isfinite(v[i]) && v[i] > 0.0,
-                  std::string(name) + "[" + std::to_string(i) + "]",
-                  "must be a finite number > 0");
+                  std::string(name) + "[" + std::to_string(i) + "]", "must be a finite number > 0");
   return check.ok();
 }
 
@@ -66,9 +65,8 @@ int substeps_needed(const MiacEstimate& e, const Vector6& v_start, const Vector6
                     const Vector6& u, double dt, const Vector6& gamma_A, const Vector6& gamma_B,
                     int min_substeps) {
   const double x2 = std::max({e.x_hat.squaredNorm(), v_start.squaredNorm(), v_end.squaredNorm()});
-  const double rate =
-      e.A_hat.lpNorm<Eigen::Infinity>() * 6.0 +
-      std::sqrt(gamma_A.maxCoeff() * x2 + gamma_B.maxCoeff() * u.squaredNorm());
+  const double rate = e.A_hat.lpNorm<Eigen::Infinity>() * 6.0 +
+                      std::sqrt(gamma_A.maxCoeff() * x2 + gamma_B.maxCoeff() * u.squaredNorm());
   const double needed = std::ceil(dt * rate);
   return static_cast<int>(std::clamp(needed, static_cast<double>(min_substeps), 1e6));
 }
@@ -83,11 +81,13 @@ std::string number(double x) {
 void require_stable(const Matrix6& A) {
   const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Matrix6>(A, false).eigenvalues();
   double largest = -1e300;
-  for (const std::complex<double>& z : eigenvalues) largest = std::max(largest, z.real());
+  for (const std::complex<double>& z : eigenvalues)
+    largest = std::max(largest, z.real());
   if (!(largest < 0.0))
-    throw floquet::InputError("", "yaw_stabilizer",
-                              "A' = A + B K_s of (4.2) is not stable (largest eigenvalue real part " +
-                                  number(largest) + " 1/s); MIAC's (3.21) needs a stable A'");
+    throw floquet::InputError(
+        "", "yaw_stabilizer",
+        "A' = A + B K_s of (4.2) is not stable (largest eigenvalue real part " + number(largest) +
+            " 1/s); MIAC's (3.21) needs a stable A'");
 }
 
 void require_inverse_mass(const VehicleParameters& parameters, const Matrix6& B) {
@@ -138,8 +138,10 @@ int advance_estimate(MiacEstimate& estimate, const Vector6& v_start, const Vecto
   for (int k = 0; k < n; ++k) {
     const double t = k * h;
     const MiacEstimate k1 = estimate_rates(e, v_at(t), u, gamma_A, gamma_B);
-    const MiacEstimate k2 = estimate_rates(axpy(e, 0.5 * h, k1), v_at(t + 0.5 * h), u, gamma_A, gamma_B);
-    const MiacEstimate k3 = estimate_rates(axpy(e, 0.5 * h, k2), v_at(t + 0.5 * h), u, gamma_A, gamma_B);
+    const MiacEstimate k2 =
+        estimate_rates(axpy(e, 0.5 * h, k1), v_at(t + 0.5 * h), u, gamma_A, gamma_B);
+    const MiacEstimate k3 =
+        estimate_rates(axpy(e, 0.5 * h, k2), v_at(t + 0.5 * h), u, gamma_A, gamma_B);
     const MiacEstimate k4 = estimate_rates(axpy(e, h, k3), v_at(t + h), u, gamma_A, gamma_B);
     e.x_hat += h / 6.0 * (k1.x_hat + 2.0 * k2.x_hat + 2.0 * k3.x_hat + k4.x_hat);
     e.A_hat += h / 6.0 * (k1.A_hat + 2.0 * k2.A_hat + 2.0 * k3.A_hat + k4.A_hat);
@@ -163,7 +165,9 @@ MiacEstimate miac_initial_model(const floquet::Model& linear_model, double yaw_s
 
 MiacController::MiacController(const VehicleParameters& parameters,
                                const floquet::Model& linear_model, const MiacOptions& options)
-    : options_(validated(options)), pid_(options.pid) {
+    : options_(validated(options)),
+      k_yaw_from_Fy_(parameters.gait.k_yaw_from_Fy),
+      pid_(options.pid) {
   initial_ = miac_initial_model(linear_model, options.yaw_stabilizer);
   require_inverse_mass(parameters, initial_.B_hat);
   require_stable(initial_.A_hat);
@@ -196,16 +200,24 @@ Vector6 MiacController::update(const ControllerInput& input, double dt,
   f[5] += options_.yaw_stabilizer * input.nu[5];  // the stabilizer of (4.2) on the vehicle
   pack(e, s);
   s.segment<6>(v_prev_offset) = input.nu;
-  s.segment<6>(u_prev_offset) = u;
+  s.segment<6>(u_prev_offset) = options_.lateral_force_to_yaw ? realised(u) : u;
   if (!f.allFinite() || !s.allFinite())
-    throw floquet::NumericalError("miac controller: the force is not finite at t = " +
-                                  std::to_string(input.t) + " s");
+    throw floquet::NumericalError(
+        "miac controller: the force is not finite at t = " + std::to_string(input.t) + " s");
   return f;
+}
+
+Vector6 MiacController::realised(const Vector6& f) const {
+  Vector6 r = f;
+  r[5] += k_yaw_from_Fy_ * f[1];  // (2.26), as allocate_forces applies it
+  r[1] = 0.0;
+  return r;
 }
 
 std::vector<std::string> MiacController::diagnostic_names() const {
   std::vector<std::string> names;
-  for (int i = 1; i <= 6; ++i) names.push_back("A_hat_" + std::to_string(i) + std::to_string(i));
+  for (int i = 1; i <= 6; ++i)
+    names.push_back("A_hat_" + std::to_string(i) + std::to_string(i));
   names.push_back("epsilon_norm");
   return names;
 }
@@ -213,7 +225,8 @@ std::vector<std::string> MiacController::diagnostic_names() const {
 std::vector<double> MiacController::diagnostics(const ControllerState& state) const {
   const MiacEstimate e = unpack(state.values);
   std::vector<double> values;
-  for (int i = 0; i < 6; ++i) values.push_back(e.A_hat(i, i));
+  for (int i = 0; i < 6; ++i)
+    values.push_back(e.A_hat(i, i));
   values.push_back((state.values.segment<6>(v_prev_offset) - e.x_hat).norm());
   return values;
 }

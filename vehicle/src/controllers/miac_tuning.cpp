@@ -2,8 +2,8 @@
 // sinusoidal input drives the linear model (the truth, with the A' of 4.2) and the parallel
 // model; Γ is chosen per DOF so that the estimate Â_ii settles fastest (Fig. 4-4) with its
 // overshoot at most 5 %. (The thesis states the aim as ‖ε‖ converging fastest; on our model that
-// criterion only falls as Γ grows, docs/controllers-miac.md.) The thesis used MATLAB's fminunc; this is a deterministic log-grid plus
-// golden-section search per DOF, in coordinate sweeps.
+// criterion only falls as Γ grows, docs/controllers-miac.md.) The thesis used MATLAB's fminunc;
+// this is a deterministic log-grid plus golden-section search per DOF, in coordinate sweeps.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -35,8 +35,8 @@ TuningInput tuning_input(const Matrix6& A, const Matrix6& B, const MiacTuningOpt
   in.initial_velocity = static_gain.col(0) * in.surge_bias;
   in.frequency = o.frequency;
   for (int j = 0; j < 6; ++j)
-    in.amplitude[j] =
-        o.velocity_amplitude[j] * std::abs(std::complex<double>(-A(j, j), o.frequency[j])) / B(j, j);
+    in.amplitude[j] = o.velocity_amplitude[j] *
+                      std::abs(std::complex<double>(-A(j, j), o.frequency[j])) / B(j, j);
   return in;
 }
 
@@ -93,8 +93,8 @@ bool MiacTuningOptions::is_valid(std::string* why) const {
   check.require(max_overshoot >= 0.0 && std::isfinite(max_overshoot), "max_overshoot",
                 "must be finite and >= 0");
   check.require(gamma_ratio > 0.0 && std::isfinite(gamma_ratio), "gamma_ratio", "must be > 0");
-  check.require(gamma_min > 0.0 && gamma_max > gamma_min && std::isfinite(gamma_max),
-                "gamma_min", "must satisfy 0 < gamma_min < gamma_max < inf");
+  check.require(gamma_min > 0.0 && gamma_max > gamma_min && std::isfinite(gamma_max), "gamma_min",
+                "must satisfy 0 < gamma_min < gamma_max < inf");
   check.require(grid_points >= 3, "grid_points", "must be >= 3");
   check.require(golden_iterations >= 0, "golden_iterations", "must be >= 0");
   check.require(sweeps >= 1, "sweeps", "must be >= 1");
@@ -107,7 +107,8 @@ MiacTrial miac_tuning_trial(const Matrix6& A, const Matrix6& B, const Vector6& g
   const TuningInput input = tuning_input(A, B, o);
   MiacEstimate e{input.initial_velocity, A, B};
   const Vector6 truth_diagonal = A.diagonal();
-  for (int i = 0; i < 6; ++i) e.A_hat(i, i) *= 1.0 - o.initial_error;
+  for (int i = 0; i < 6; ++i)
+    e.A_hat(i, i) *= 1.0 - o.initial_error;
   const Vector6 initial_error = e.A_hat.diagonal() - truth_diagonal;
   Vector6 v = input.initial_velocity, itse = Vector6::Zero(), past = Vector6::Zero();
   MiacTrial trial;
@@ -136,7 +137,8 @@ MiacTrial miac_tuning_trial(const Matrix6& A, const Matrix6& B, const Vector6& g
   }
   trial.overshoot = past;
   for (int i = 0; i < 6; ++i) {
-    const double excess = std::max(0.0, past[i] - o.max_overshoot) / std::max(o.max_overshoot, 1e-3);
+    const double excess =
+        std::max(0.0, past[i] - o.max_overshoot) / std::max(o.max_overshoot, 1e-3);
     trial.cost[i] = itse[i] * (1.0 + 100.0 * excess);  // continuous penalty above the limit
   }
   return trial;
@@ -155,7 +157,8 @@ double minimize_on_log_interval(const std::function<double(double)>& f, double l
     if (value < best_value) best = k, best_value = value;
   }
   const double step = (b - a) / (grid_points - 1);
-  const double left = std::max(a, a + (best - 1) * step), right = std::min(b, a + (best + 1) * step);
+  const double left = std::max(a, a + (best - 1) * step),
+               right = std::min(b, a + (best + 1) * step);
   const double refined = golden_section(g, left, right, golden_iterations, count);
   const double refined_value = g(refined);
   ++count;

@@ -7,6 +7,7 @@
 //   adaptive laws (3.25)    Â' = Γ₁ ε x̂ᵀ,      B̂' = Γ₂ ε uᵀ   (Γ₁, Γ₂ diagonal: row i by Γ_i)
 //   control law (4.5)       u = −B̂⁻¹ Â v + K_d e_v + J⁻¹ K_p e_s + J⁻¹ K_I ∫e_s
 //   stabilizer (4.2)        f = u + K_s v, K_s zero but for its (6,6) entry (yaw rate)
+// The parallel model is fed u as the paddles realise it, after (2.26) (F_y → k F_y in M_z).
 // Â₀, B̂₀ are the period averages of the linear model's A(t) top-left and B(t) top blocks, with
 // the stabilizer folded in: Â₀ = Ā + B̄ K_s (4.2). u, the identified model's input, is the force
 // without the stabilizer, since the identified plant is the augmented one (4.2).
@@ -35,7 +36,12 @@ namespace aqua {
 Vector6 miac_default_adaptive_gains();
 
 struct MiacOptions {
-  PidGains pid = thesis_simulation_gains();
+  // The PID part of (4.5): the gains retuned for this model (Table 4-2's are unstable through
+  // the paddles, pid.hpp).
+  PidGains pid = aqua_model_gains();
+  // Feed the identification (3.15, 3.25) the force as the paddles realise it: (2.26) turns F_y
+  // into yaw, M_z + k F_y, and drops F_y. false for the ideal-force loop, which applies f as is.
+  bool lateral_force_to_yaw = true;
   Vector6 gamma_A = miac_default_adaptive_gains();  // Γ₁ diagonal, > 0
   Vector6 gamma_B = miac_default_adaptive_gains();  // Γ₂ diagonal, > 0
   // K_s,66 of (4.2) (N m s/rad, <= 0): f_N += K_s,66 r. 0: our averaged velocity model is
@@ -82,9 +88,12 @@ class MiacController final : public Controller {
   MiacEstimate estimate(const ControllerState& state) const;
   const MiacEstimate& initial_model() const { return initial_; }
   const MiacOptions& options() const { return options_; }
+  // f after (2.26): the lateral force turned into yaw (k F_y added to M_z, F_y dropped).
+  Vector6 realised(const Vector6& f) const;
 
  private:
   MiacOptions options_;
+  double k_yaw_from_Fy_;  // k of (2.26) (m)
   MiacEstimate initial_;
   PidTerms pid_;
 };
@@ -118,8 +127,8 @@ struct MiacTuningOptions {
 struct MiacTrial {
   // ∫ t ((Â_ii − A'_ii) / initial error)² dt × overshoot penalty (the quantity of Fig. 4-4)
   Vector6 cost = Vector6::Zero();
-  Vector6 epsilon_itse = Vector6::Zero();  // ∫ t ε_i² dt, reported (monotone in Γ, see docs)
-  Vector6 overshoot = Vector6::Zero();  // of Â_ii past A'_ii, fraction of the initial error
+  Vector6 epsilon_itse = Vector6::Zero();   // ∫ t ε_i² dt, reported (monotone in Γ, see docs)
+  Vector6 overshoot = Vector6::Zero();      // of Â_ii past A'_ii, fraction of the initial error
   Vector6 settling_time = Vector6::Zero();  // last exit of Â_ii from 2 % of the initial error (s)
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -357,7 +358,8 @@ SurgeFigures surge_figures(const aqua::ClosedLoopResult& r, double to, double st
 // measured ~1e-9) set to zero, so that the symmetric vehicle's planes decouple exactly. The
 // ideal-force body has none of the paddles' damping that (4.5) cancels (roll −31 1/s, heave
 // −1.9 1/s), so on it MIAC's lateral and heave/pitch loops are unstable; a surge-only run stays
-// surge-only only when nothing couples into them (with the noise left in, ψ reached 8.6 rad).
+// surge-only only when nothing couples into them (with the noise left in and Γ = 100, ψ reached
+// 8.6 rad).
 floquet::Model decoupled(const floquet::Model& model) {
   floquet::Model m = model;
   Eigen::MatrixXd A = model.A.mean();

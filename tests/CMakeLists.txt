@@ -103,7 +103,8 @@ add_executable(test_vehicle
   vehicle/test_maneuvers.cpp
   vehicle/test_tracking_metrics.cpp
   vehicle/test_controllers.cpp
-  vehicle/test_paddle_force_map.cpp)
+  vehicle/test_paddle_force_map.cpp
+  vehicle/test_miac.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
@@ -113,6 +114,7 @@ floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.Simulated
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
   VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple
+  MiacTuning.VehicleGainsMeetTheOvershootLimitAreLocallyOptimalAndAreTheDefaults MiacController.IdealForceSurgeStepSettles
   ClosedLoop.Table42GainsLoseTheAttitudeThroughThePaddlesTheRetunedGainsHoldIt)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)

@@ -1,9 +1,16 @@
 #include "controller_choice.hpp"
 
+#include "aqua/controllers/miac.hpp"
 #include "aqua/controllers/model_based.hpp"
 #include "floquet/errors.hpp"
 
 namespace aqua::cli {
+
+const VehicleLinearization& ControllerSettings::linearization() const {
+  if (!linear_cache->value)
+    linear_cache->value = linearize_vehicle(linear, linear.speed, "linear model: ");
+  return *linear_cache->value;
+}
 
 std::vector<std::string> controller_names() {
   return {"pid", "mbl", "mbnl", "miac", "floquet"};
@@ -19,9 +26,14 @@ std::unique_ptr<Controller> make_controller(const std::string& name,
   if (name == "mbnl")
     return std::make_unique<ModelBasedController>(parameters, settings.gains,
                                                   ModelBasedForm::nonlinear);
-  if (name == "miac" || name == "floquet")
+  if (name == "miac") {
+    MiacOptions options;
+    options.pid = settings.gains;
+    return std::make_unique<MiacController>(parameters, settings.linearization().model, options);
+  }
+  if (name == "floquet")
     throw floquet::InputError("", "--controller",
-                              "'" + name + "' is not built yet (available: pid, mbl, mbnl)");
+                              "'" + name + "' is not built yet (available: pid, mbl, mbnl, miac)");
   throw floquet::InputError(
       "", "--controller",
       "unknown controller '" + name + "' (known: pid, mbl, mbnl, miac, floquet)");

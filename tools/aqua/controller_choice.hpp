@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,13 +26,19 @@ struct ControllerSettings {
     a.speed = 0.5;
     return a;
   }();
+  // The linearization, made on first use and shared by every controller made with these
+  // settings (compare-controllers makes MIAC and Floquet from one).
+  struct LinearModelCache {
+    std::optional<VehicleLinearization> value;
+  };
+  std::shared_ptr<LinearModelCache> linear_cache = std::make_shared<LinearModelCache>();
+  const VehicleLinearization& linearization() const;
 };
 
 // "pid", "mbl", "mbnl", "miac", "floquet" (the order of the thesis's Table 4-3, MBL after PID).
 std::vector<std::string> controller_names();
 
-// Throws floquet::InputError("", "--controller", ...) for an unknown name (and, for now, for
-// miac and floquet: not built yet).
+// Throws floquet::InputError("", "--controller", ...) for an unknown name.
 std::unique_ptr<Controller> make_controller(const std::string& name,
                                             const VehicleParameters& parameters,
                                             const ControllerSettings& settings);

@@ -195,7 +195,9 @@ Vector6 MiacController::update(const ControllerInput& input, double dt,
     throw floquet::NumericalError("miac controller: the estimate B_hat became singular at t = " +
                                   std::to_string(input.t) + " s");
   // (4.5): the identified model's cancellation plus the PID terms of (3.5).
-  const Vector6 u = -lu.solve(e.A_hat * input.nu) + pid_.force(input, dt, s, pid_offset);
+  const Vector6 model_term = -lu.solve(e.A_hat * input.nu);
+  const Vector6 u =
+      model_term.cwiseProduct(options_.cancelled_rows) + pid_.force(input, dt, s, pid_offset);
   Vector6 f = u;
   f[5] += options_.yaw_stabilizer * input.nu[5];  // the stabilizer of (4.2) on the vehicle
   pack(e, s);

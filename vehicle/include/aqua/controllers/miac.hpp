@@ -47,6 +47,10 @@ struct MiacOptions {
   // K_s,66 of (4.2) (N m s/rad, <= 0): f_N += K_s,66 r. 0: our averaged velocity model is
   // already stable (slowest eigenvalue −0.105 1/s, docs/controllers-miac.md).
   double yaw_stabilizer = 0.0;
+  // Rows of (4.5)'s model-based term −B̂_top⁻¹ Â_top v that are applied (1) or dropped (0). All six
+  // is the thesis's law; through the paddles it cancels the fins' heave, roll and pitch damping,
+  // which the paddles cannot give back fast enough, and the vehicle tumbles (docs).
+  Vector6 cancelled_rows = Vector6::Ones();
   // Least number of RK4 substeps per update; more are taken when Γ x̂² or Γ u² demands it.
   int substeps = 10;
   bool is_valid(std::string* why) const;  // false with "gamma_A[3]: reason" in *why

@@ -48,6 +48,7 @@ floquet_add_gtests(test_linalg unit)
 add_executable(test_periodic
   periodic/test_periodic_matrix.cpp
   periodic/test_model_file.cpp
+  periodic/test_model_file_cost.cpp
   periodic/test_parametric_model.cpp
   periodic/test_monodromy.cpp
   periodic/test_exponents.cpp
@@ -74,7 +75,7 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning)
 
-add_executable(test_cli tools/test_cli.cpp)
+add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp)
 target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
@@ -85,7 +86,9 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli floquet)
 floquet_add_gtests(test_cli cli)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
-  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest)
+  Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest
+  LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
+  LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput)
 
 add_executable(test_vehicle
   vehicle/test_params.cpp
@@ -97,8 +100,11 @@ add_executable(test_vehicle
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
   vehicle/test_periodic_vehicle.cpp
+  vehicle/test_maneuvers.cpp
+  vehicle/test_tracking_metrics.cpp
   vehicle/test_controllers.cpp
   vehicle/test_paddle_force_map.cpp
+  vehicle/test_miac.cpp
   vehicle/test_floquet_controller.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_vehicle PRIVATE
@@ -108,7 +114,9 @@ floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.Simulated
   AquaThrustMap.MatchesTheForwardModelBetweenNodes
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
-  VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple)
+  VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple
+  MiacTuning.VehicleGainsMeetTheOvershootLimitAreLocallyOptimalAndAreTheDefaults MiacController.IdealForceSurgeStepSettles
+  ClosedLoop.Table42GainsLoseTheAttitudeThroughThePaddlesTheRetunedGainsHoldIt)
 # (each trims the straight swim first, ~2.5 s)
 floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRateOnTheLinearPlant
   FloquetControllerSwim.ATableOffByHalfAPeriodMissesThePlacedDecay
@@ -133,7 +141,9 @@ floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
 floquet_mark_slow(cli AquaCli.ThrustAndReverseJson AquaCli.BadInputExitsTwoWithOneLineAndNoOutputFile
   AquaCli.LinearizeThenGainsPlaceTheRequestedExponents
-  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex)
+  AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex
+  AquaCli.ControlThroughThePaddles AquaCli.ControlAndComparePlotsArePngFiles
+  AquaCli.ControlAndCompareRejectBadInputWithOneLineAndNoFiles)
 
 # floquet chart through the program (and mpirun when OpenMPI is installed).
 add_executable(test_chart_cli tools/test_chart_cli.cpp)

@@ -19,8 +19,13 @@ add_library(floquet_vehicle
   src/straight_swim.cpp
   src/periodic_vehicle.cpp
   src/vehicle_linearization.cpp
+  src/reference_table.cpp
+  src/maneuvers.cpp
+  src/reference_file.cpp
+  src/tracking_metrics.cpp
   src/controllers/pid.cpp
   src/controllers/model_based.cpp
+  src/controllers/miac.cpp src/controllers/miac_tuning.cpp
   src/vehicle_gains.cpp src/controllers/floquet_controller.cpp
   src/closed_loop.cpp
 )

@@ -125,6 +125,7 @@ floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRate
   FloquetControllerSwim.IdealForceSurgeStepSettles
   FloquetControllerSwim.OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion
   FloquetControllerSwim.FullVehicleSurgeStepSettles
+  FloquetControllerSwim.FullVehicleHoldsItsAttitudeFromAPerturbedStart
   FloquetControllerSwim.AxisTargetsGoToTheModesOfTheirAxes)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)

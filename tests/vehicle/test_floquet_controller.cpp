@@ -103,18 +103,24 @@ Eigen::VectorXd controlled_modes(const floquet::FloquetFactors& factors,
   return out;
 }
 
-// max_t ‖η_c(t) − e^{−t} η_c(0)‖ / ‖η_c(0)‖: (3.51) with K_i = 0 decouples the controlled modes,
-// η_c' = J'_c η_c with J'_c = −I, whatever the ignored modes do.
+// max_t ‖η_c(t) − e^{J'_c t} η_c(0)‖ / ‖η_c(0)‖, J'_c = diag(rates): (3.51) with K_i = 0
+// decouples the controlled modes, η_c' = J'_c η_c, whatever the ignored modes do.
 double largest_modal_deviation(const LinearRun& run, const floquet::FloquetFactors& factors,
-                               const std::vector<int>& modes) {
+                               const std::vector<int>& modes, const Eigen::VectorXd& rates) {
   const Eigen::VectorXd eta0 = controlled_modes(factors, modes, 0.0, run.x.front());
   double largest = 0.0;
   for (std::size_t n = 0; n < run.t.size(); ++n) {
-    const Eigen::VectorXd expected = std::exp(-run.t[n]) * eta0;
+    const Eigen::VectorXd expected = (rates * run.t[n]).array().exp().matrix().cwiseProduct(eta0);
     largest =
         std::max(largest, (controlled_modes(factors, modes, run.t[n], run.x[n]) - expected).norm());
   }
   return largest / eta0.norm();
+}
+
+double largest_modal_deviation(const LinearRun& run, const floquet::FloquetFactors& factors,
+                               const std::vector<int>& modes) {
+  return largest_modal_deviation(run, factors, modes,
+                                 -Eigen::VectorXd::Ones(static_cast<Eigen::Index>(modes.size())));
 }
 
 // A surge step for the closed loop: u from `from` to `to` at t = 0, x_d = to·t (as
@@ -157,6 +163,15 @@ double surge_settling_time(const aqua::SimulationResult& run, const aqua::Maneuv
   return settled;
 }
 
+// The mean of state k over the run's last period.
+double last_period_mean(const aqua::SimulationResult& run, int k, double period) {
+  double sum = 0.0;
+  int n = 0;
+  for (const aqua::TrajectorySample& s : run.samples)
+    if (s.t > run.samples.back().t - period + 1e-9) sum += s.x[k], ++n;
+  return sum / n;
+}
+
 double largest_abs_yaw(const aqua::SimulationResult& run) {
   double largest = 0.0;
   for (const aqua::TrajectorySample& s : run.samples)
@@ -187,6 +202,15 @@ TEST(FloquetControllerSwim, ControlledModesDecayAtThePlacedRateOnTheLinearPlant)
   const aqua::FloquetController other(shifted, linearization(), controller().placement());
   const LinearRun again = run_linear_plant(other, model, 1.0, some_deviation(), 6.0);
   EXPECT_LT(largest_modal_deviation(again, factors, modes), 1e-6);
+
+  // Five modes at their axis targets, designed and run without F_y (its table row is zero).
+  const aqua::FloquetController five(parameters(), linearization(), aqua::paddle_loop_options());
+  EXPECT_EQ(five.gain(0.3).row(1).norm(), 0.0);
+  const Eigen::VectorXd rates = five.placement().J_controlled.diagonal();
+  const LinearRun without_fy =
+      run_linear_plant(five, model, parameters().gait.delta_corners, some_deviation(), 6.0);
+  EXPECT_LT(largest_modal_deviation(without_fy, factors, five.placement().controlled_modes, rates),
+            1e-6);
 }
 
 // The alignment matters: the same run with the table half a period (or a quarter) off misses
@@ -375,31 +399,49 @@ TEST(FloquetControllerSwim, IdealForceSurgeStepSettles) {
   EXPECT_LT(largest_abs_yaw(r.simulation), 0.1);
 }
 
+aqua::ClosedLoopResult full_vehicle_surge_step(const aqua::Controller& c, const Vector6& eta0) {
+  static const aqua::PaddleForceMap map(parameters());  // ~2 s, shared by the tests
+  aqua::Maneuver m = surge_step(0.3, 0.5, 30.0);
+  m.initial.eta = eta0;
+  return aqua::run_closed_loop(parameters(), map, c, m, {});
+}
+
 // The thesis's surge step on the full vehicle (paddles, reverse model on the force map, period
 // P0) with the paddle-loop targets: settles, keeps its heading, ends at 0.5 m/s (the last
 // period's mean u).
 TEST(FloquetControllerSwim, FullVehicleSurgeStepSettles) {
-  const aqua::PaddleForceMap map(parameters());
   const aqua::FloquetController c(parameters(), linearization(), aqua::paddle_loop_options());
-  const aqua::Maneuver m = surge_step(0.3, 0.5, 30.0);
-  const aqua::ClosedLoopResult r = aqua::run_closed_loop(parameters(), map, c, m, {});
+  const aqua::ClosedLoopResult r = full_vehicle_surge_step(c, Vector6::Zero());
   const double P = parameters().gait.P0;
-  const double settling = surge_settling_time(r.simulation, m, P);
-  double final_u = 0.0;
-  int n = 0;
-  for (const aqua::TrajectorySample& s : r.simulation.samples)
-    if (s.t > r.simulation.samples.back().t - P + 1e-9) final_u += aqua::surge_speed(s.x), ++n;
-  final_u /= n;
+  const double settling = surge_settling_time(r.simulation, surge_step(0.3, 0.5, 30.0), P);
+  const double final_u = last_period_mean(r.simulation, aqua::state_index::u, P);
   std::printf(
       "full-vehicle surge step: %s; settling %.2f s (thesis 1.4 s), final mean u %.5f m/s, "
       "max |psi| %.2e rad\n",
       r.brief_report().c_str(), settling, final_u, largest_abs_yaw(r.simulation));
-  for (const std::string& w : r.warnings)
-    std::printf("  warning: %s\n", w.c_str());
   EXPECT_EQ(r.status, floquet::Status::converged) << r.brief_report();
   EXPECT_GT(settling, 0.0);
   EXPECT_NEAR(final_u, 0.5, 0.01);
   EXPECT_LT(largest_abs_yaw(r.simulation), 0.1);
+}
+
+// The same from a perturbed start (Y, Z, φ, θ, ψ = 0.05 m or rad): the attitude comes back
+// (measured: max |θ| 0.107 rad, final |θ| 0.009, |ψ| 0.002 rad; the sway position is not
+// controlled and drifts, 0.27 m).
+TEST(FloquetControllerSwim, FullVehicleHoldsItsAttitudeFromAPerturbedStart) {
+  const aqua::FloquetController c(parameters(), linearization(), aqua::paddle_loop_options());
+  const aqua::ClosedLoopResult r =
+      full_vehicle_surge_step(c, (Vector6() << 0.0, 0.05, 0.05, 0.05, 0.05, 0.05).finished());
+  EXPECT_EQ(r.status, floquet::Status::converged) << r.brief_report();
+  const double P = parameters().gait.P0;
+  for (int k : {aqua::state_index::roll, aqua::state_index::pitch, aqua::state_index::yaw})
+    EXPECT_LT(std::abs(last_period_mean(r.simulation, k, P)), 0.02) << "state " << k;
+  double largest = 0.0;
+  for (const aqua::TrajectorySample& s : r.simulation.samples)
+    for (int k : {aqua::state_index::roll, aqua::state_index::pitch, aqua::state_index::yaw})
+      largest = std::max(largest, std::abs(s.x[k]));
+  EXPECT_LT(largest, 0.2);
+  EXPECT_NEAR(last_period_mean(r.simulation, aqua::state_index::u, P), 0.5, 0.01);
 }
 
 // The integrator modes of the swim are X, Y, Z, φ, θ, ψ in block order, and the axis targets
@@ -407,9 +449,16 @@ TEST(FloquetControllerSwim, FullVehicleSurgeStepSettles) {
 TEST(FloquetControllerSwim, AxisTargetsGoToTheModesOfTheirAxes) {
   EXPECT_EQ(aqua::integrator_mode_axes(linearization().model),
             (std::vector<int>{0, 1, 2, 3, 4, 5}));
-  const aqua::FloquetController c(parameters(), linearization(), aqua::paddle_loop_options());
+  aqua::FloquetControllerOptions all_six = aqua::paddle_loop_options();
+  all_six.gains.without_sway_force = false;
+  const aqua::FloquetController c(parameters(), linearization(), all_six);
   const Eigen::VectorXd placed = c.placement().J_controlled.diagonal();
-  EXPECT_EQ(placed, *aqua::paddle_loop_options().gains.axis_exponents);
+  EXPECT_EQ(placed, *all_six.gains.axis_exponents);
+  // Without F_y the sway mode (block 1) is left out and keeps its zero exponent.
+  const aqua::FloquetController five(parameters(), linearization(), aqua::paddle_loop_options());
+  EXPECT_EQ(five.placement().controlled_modes, (std::vector<int>{0, 2, 3, 4, 5}));
+  EXPECT_EQ(Eigen::VectorXd(five.placement().J_controlled.diagonal()),
+            (Eigen::VectorXd(5) << -1.0, -0.5, -0.5, -0.5, -0.5).finished());
   aqua::FloquetControllerOptions both = aqua::paddle_loop_options();
   both.gains.modes = {0, 1, 2, 3, 4, 5};
   EXPECT_THROW(aqua::FloquetController(parameters(), linearization(), both), floquet::InputError);

@@ -30,6 +30,25 @@ bool VehicleGainOptions::is_valid(std::string* why) const {
 
 namespace {
 
+constexpr int sway_axis = 1, sway_input = 1;  // Y among (X, Y, Z, φ, θ, ψ); F_y among the inputs
+
+// B(t) without input column `drop` (harmonic series kept when B has one).
+floquet::PeriodicMatrix without_column(const floquet::PeriodicMatrix& B, Eigen::Index drop) {
+  const auto cut = [drop](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd out(m.rows(), m.cols() - 1);
+    out << m.leftCols(drop), m.rightCols(m.cols() - drop - 1);
+    return out;
+  };
+  if (B.has_harmonic_series()) {
+    std::vector<floquet::Harmonic> terms = B.harmonics();
+    for (floquet::Harmonic& h : terms)
+      h.cos = cut(h.cos), h.sin = cut(h.sin);
+    return floquet::PeriodicMatrix::harmonic(B.period(), cut(B.constant_term()), terms);
+  }
+  return floquet::PeriodicMatrix::callable(B.period(), B.rows(), B.cols() - 1,
+                                           [B, cut](double t) { return cut(B(t)); });
+}
+
 std::vector<int> integrator_modes_of(const floquet::FloquetFactors& f, const std::string& source) {
   if (!f.is_modal())
     throw floquet::NumericalError(
@@ -89,11 +108,20 @@ floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
   if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
   floquet::PlacementRequest request;
   request.exponents = options.exponents;
-  if (options.axis_exponents) {
+  if (options.axis_exponents || options.without_sway_force) {
+    if (!options.modes.empty() || !options.exponents.empty())
+      throw floquet::InputError(source, "modes",
+                                "give the modes and exponents only without without_sway_force");
     const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
-    request.modes = integrator_modes_of(f, source);
-    for (int axis : mode_axes(f, request.modes, source))
-      request.exponents.push_back({(*options.axis_exponents)[axis], 0.0});
+    const std::vector<int> modes = integrator_modes_of(f, source);
+    const std::vector<int> axes = mode_axes(f, modes, source);
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      if (options.without_sway_force && axes[i] == sway_axis) continue;
+      request.modes.push_back(modes[i]);
+      request.exponents.push_back(
+          {options.axis_exponents ? (*options.axis_exponents)[axes[i]] : critically_damped_exponent,
+           0.0});
+    }
     return request;
   }
   request.modes = options.modes.empty() ? integrator_modes(model, source) : options.modes;
@@ -109,6 +137,12 @@ floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
   floquet::PlacementOptions placement;
   placement.grid = options.phases;
   placement.harmonics = options.harmonics;
+  if (options.without_sway_force) {
+    if (model.B->cols() != 6)
+      throw floquet::InputError(source, "B", "without_sway_force needs the six body-force inputs");
+    return floquet::place_exponents(model.A, without_column(*model.B, sway_input), request,
+                                    placement);
+  }
   return floquet::place_exponents(model.A, *model.B, request, placement);
 }
 

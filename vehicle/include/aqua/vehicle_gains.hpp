@@ -32,6 +32,13 @@ struct VehicleGainOptions {
   // With `exponents` and `modes` empty: the target of each integrator mode by the axis it
   // integrates, (X, Y, Z, φ, θ, ψ) (1/s, real, < 0); see integrator_mode_axes().
   std::optional<Vector6> axis_exponents;
+  // Design on the five inputs the paddles realise: the reverse model turns a sway force into a
+  // yaw moment (2.26) and never produces F_y itself, so a table gain on F_y would act as yaw
+  // moment in the loop. F_y is dropped from B, the sway-position mode η_Y is not placed (it keeps
+  // its zero exponent; Table 4-1's discussion allows choosing the modes), and the placement has
+  // five inputs: K_x is 5×12 over (F_x, F_z, M_x, M_y, M_z). With axis_exponents its Y entry is
+  // unused; without, the five modes get critically_damped_exponent.
+  bool without_sway_force = false;
   int phases = 0;     // gain-table phase points; 0: automatic (PlacementOptions::grid)
   int harmonics = 8;  // highest order of the K_x(t) harmonic fit (PlacementOptions::harmonics)
 
@@ -55,7 +62,8 @@ floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
                                                     const VehicleGainOptions& options,
                                                     const std::string& source = "");
 
-// place_exponents(model.A, model.B, vehicle_placement_request(...)). Throws InputError for
+// place_exponents(model.A, model.B, vehicle_placement_request(...)) (B without its F_y column
+// when without_sway_force). Throws InputError for
 // invalid options or a model without B, and as integrator_modes() and place_exponents().
 floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
                                             const VehicleGainOptions& options,

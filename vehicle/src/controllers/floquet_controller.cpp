@@ -30,6 +30,25 @@ floquet::PlacementResult placed(const VehicleLinearization& linearization,
   return vehicle_gain_table(linearization.model, options.gains);
 }
 
+// The table over the six body-force inputs: a five-input placement (without_sway_force) gets a
+// zero F_y row, so the controller never commands a sway force.
+std::vector<Eigen::MatrixXd> six_input_table(const floquet::PlacementResult& placement) {
+  const bool five = !placement.gains.empty() && placement.gains.front().rows() == 5;
+  if (placement.gains.empty() || (placement.gains.front().rows() != 6 && !five) ||
+      placement.gains.front().cols() != state_count)
+    throw floquet::InputError(
+        "", "placement", "needs a 6x12 (or, without F_y, 5x12) gain table of the linear model");
+  if (!five) return placement.gains;
+  std::vector<Eigen::MatrixXd> table;
+  for (const Eigen::MatrixXd& k : placement.gains) {
+    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(6, state_count);
+    full.row(0) = k.row(0);
+    full.bottomRows(4) = k.bottomRows(4);
+    table.push_back(full);
+  }
+  return table;
+}
+
 // x̃*(τ): the orbit's velocities minus their mean; for the positions and angles the zero-mean
 // integral of their rates (2.3) minus the mean rate, term by term on the samples' trigonometric
 // interpolant (the positions drift, X by U P per period, so their samples are not periodic).
@@ -64,7 +83,8 @@ bool FloquetControllerOptions::is_valid(std::string* why) const {
 
 FloquetControllerOptions paddle_loop_options() {
   FloquetControllerOptions o;
-  o.gains.axis_exponents = (Vector6() << -1.0, -1.0, -0.5, -1.0, -0.5, -1.0).finished();
+  o.gains.axis_exponents = (Vector6() << -1.0, -1.0, -0.5, -0.5, -0.5, -0.5).finished();
+  o.gains.without_sway_force = true;
   return o;
 }
 
@@ -82,10 +102,8 @@ FloquetController::FloquetController(const VehicleParameters& parameters,
   if (!placement_.is_usable())
     throw floquet::NumericalError("the Floquet gain table is not usable: " +
                                   placement_.brief_report());
-  if (placement_.gains.empty() || placement_.gains.front().rows() != 6 ||
-      placement_.gains.front().cols() != state_count)
-    throw floquet::InputError("", "placement", "needs a 6x12 gain table of the linear model");
-  interpolant_ = floquet::interpolate_gain_table(linearization.model.period, placement_.gains);
+  interpolant_ =
+      floquet::interpolate_gain_table(linearization.model.period, six_input_table(placement_));
   trim_force_[0] = linearization.swim.surge_force;
   orbit_ = follow_orbit ? orbit_oscillation_of(linearization)
                         : floquet::PeriodicMatrix::constant(linearization.model.period,

@@ -53,10 +53,11 @@ struct FloquetControllerOptions {
 };
 
 // The targets for the closed loop through the paddles (reverse model on the PaddleForceMap): the
-// thesis's −1 1/s on the X, Y, φ, ψ integrator modes, −0.5 1/s on Z and θ. With −1 on all six,
-// the heave–pitch loop through the paddles oscillates and diverges (measured on the surge step:
-// |θ| 0.83 rad by t = 28 s; −1 on Z with θ at −0.5 diverges too; −1 on θ with Z at −0.5 rings,
-// |θ| 0.14 rad, u not settled in 30 s); −0.5 on both is stable. docs/controllers-floquet.md.
+// thesis's −1 1/s on the X integrator mode, −0.5 1/s on Z, φ, θ, ψ, designed without F_y
+// (VehicleGainOptions::without_sway_force: the paddles turn F_y into yaw, 2.26), so the sway
+// position mode is not placed. Measured on the surge step: with −1 on all six the heave–pitch
+// loop diverges (|θ| 0.83 rad by t = 28 s), and from a perturbed start (Y, Z, φ, θ, ψ = 0.05)
+// −1 on φ and ψ diverges too (|ψ| 3.7 rad); these targets hold both. docs/controllers-floquet.md.
 FloquetControllerOptions paddle_loop_options();
 
 class FloquetController final : public Controller {
@@ -79,7 +80,8 @@ class FloquetController final : public Controller {
 
   // τ in [0, P) for a paddle phase (rad).
   double table_time(double paddle_phase) const;
-  // K_x(τ) (6×12): the table's trigonometric interpolant at the phase's table time.
+  // K_x(τ) (6×12): the table's trigonometric interpolant at the phase's table time (its F_y row
+  // zero for a placement without_sway_force).
   Eigen::MatrixXd gain(double paddle_phase) const;
   // x − x_d (12) in the linear model's order, the angle errors wrapped to (−π, π]; with
   // follow_orbit also minus x̃*(τ).

@@ -215,6 +215,22 @@ TEST(MiacController, ForceIsEquation45WithTheStabilizerFoldedIntoTheModel) {
   EXPECT_NEAR(d[6], (in.nu - held.x_hat).norm(), 1e-15);
 }
 
+TEST(MiacController, CancelledRowsKeepOnlyThoseRowsOfTheModelTerm) {
+  const aqua::VehicleParameters p;
+  const Matrix6 A_top = known_plant_A();
+  aqua::MiacOptions o;
+  o.cancelled_rows << 1, 0, 0, 0, 0, 0;  // surge only
+  const aqua::MiacController miac(p, synthetic_model(p, A_top), o);
+  aqua::ControllerInput in = sample_input(0.0);
+  aqua::ControllerState s = miac.initial_state(in);
+  const Vector6 f = miac.update(in, 0.0, s);
+  const Matrix6 M = aqua::mass_matrix(p.body);
+  Vector6 model = -M * A_top * in.nu;
+  model.tail<5>().setZero();
+  const Vector6 expected = model + pid_by_hand(o.pid, in, Vector6::Zero());
+  EXPECT_LT((f - expected).norm(), 1e-12 * expected.norm());
+}
+
 std::string input_error(const std::function<void()>& make) {
   try {
     make();

@@ -120,6 +120,9 @@ bool MiacOptions::is_valid(std::string* why) const {
   check.nested(pid, "pid");
   positive_entries(gamma_A, "gamma_A", check);
   positive_entries(gamma_B, "gamma_B", check);
+  for (int i = 0; i < 6; ++i)
+    check.require(cancelled_rows[i] == 0.0 || cancelled_rows[i] == 1.0,
+                  "cancelled_rows[" + std::to_string(i) + "]", "must be 0 or 1");
   check.require(std::isfinite(yaw_stabilizer) && yaw_stabilizer <= 0.0, "yaw_stabilizer",
                 "must be a finite number <= 0 (a stabilizing yaw-rate gain)");
   check.require(substeps >= 1 && substeps <= 100000, "substeps", "must be in [1, 100000]");

@@ -26,6 +26,7 @@ add_library(floquet_vehicle
   src/controllers/pid.cpp
   src/controllers/model_based.cpp
   src/controllers/miac.cpp src/controllers/miac_tuning.cpp
+  src/vehicle_gains.cpp src/controllers/floquet_controller.cpp
   src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)

@@ -1,5 +1,6 @@
 #include "controller_choice.hpp"
 
+#include "aqua/controllers/floquet_controller.hpp"
 #include "aqua/controllers/miac.hpp"
 #include "aqua/controllers/model_based.hpp"
 #include "floquet/errors.hpp"
@@ -32,8 +33,10 @@ std::unique_ptr<Controller> make_controller(const std::string& name,
     return std::make_unique<MiacController>(parameters, settings.linearization().model, options);
   }
   if (name == "floquet")
-    throw floquet::InputError("", "--controller",
-                              "'" + name + "' is not built yet (available: pid, mbl, mbnl, miac)");
+    // The targets for the loop through the paddles (−1 on X, −0.5 on Z, φ, θ, ψ, no F_y): the
+    // thesis's −1 on all six diverges in heave–pitch (docs/controllers-floquet.md).
+    return std::make_unique<FloquetController>(parameters, settings.linearization(),
+                                               paddle_loop_options());
   throw floquet::InputError(
       "", "--controller",
       "unknown controller '" + name + "' (known: pid, mbl, mbnl, miac, floquet)");

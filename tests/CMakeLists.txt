@@ -107,6 +107,7 @@ add_executable(test_vehicle
   vehicle/test_miac.cpp
   vehicle/test_floquet_controller.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
+target_include_directories(test_vehicle PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
 floquet_add_gtests(test_vehicle unit)

@@ -4,6 +4,8 @@
 // state z = P(t) x, whose solution is P X Pᵀ and whose closed loop has the LTI exponents.
 #include <gtest/gtest.h>
 
+#include "periodic_rotation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -49,27 +51,7 @@ std::vector<double> sorted_real_parts(const Eigen::VectorXcd& z) {
   return out;
 }
 
-// P(t) = V · blockdiag(rot(ω_j t)) · Vᵀ, orthogonal and periodic (ω_j multiples of 2π/period),
-// and its derivative P' = V · blockdiag(ω_j rot'(ω_j t)) · Vᵀ. An odd last state is not rotated.
-struct Rotation {
-  MatrixXd V;
-  std::vector<double> rates;  // ω_j (rad/s), one per 2×2 block
-  // rot(θ) = [cos θ, sin θ; −sin θ, cos θ], the rotation of PeriodicMatrixEquations.jl's test
-  MatrixXd value(double t, bool derivative) const {
-    const Eigen::Index n = V.rows();
-    MatrixXd D = MatrixXd::Identity(n, n);
-    if (derivative) D.setZero();
-    for (std::size_t j = 0; j < rates.size(); ++j) {
-      const double w = rates[j], c = std::cos(w * t), s = std::sin(w * t);
-      const auto i = static_cast<Eigen::Index>(2 * j);
-      if (derivative)
-        D.block(i, i, 2, 2) << -w * s, w * c, -w * c, -w * s;
-      else
-        D.block(i, i, 2, 2) << c, s, -s, c;
-    }
-    return V * D * V.transpose();
-  }
-};
+using Rotation = floquet::testing::PeriodicRotation;
 
 // z = P x: A_p = P'Pᵀ + P A Pᵀ, B_p = P B, Q_p = P Q Pᵀ, R_p = R; then X_p = P X Pᵀ.
 RiccatiProblem rotated(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,

@@ -10,8 +10,11 @@
 #include "aqua/controllers/pid.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
+#include "vehicle_maneuvers.hpp"
 
 namespace {
+
+using aqua::testing::surge_step;
 
 using aqua::Matrix6;
 using aqua::Vector6;
@@ -117,24 +120,6 @@ TEST(ModelBasedController, MbnlAndMblAgreeWhenTheVehicleIsOnItsReference) {
   EXPECT_LT((mbl.model_force(in) - expected).norm(), 1e-14);
   EXPECT_EQ(mbl.name(), "mbl");
   EXPECT_EQ(mbnl.name(), "mbnl");
-}
-
-// A surge step for the closed loop: u from `from` to `to` at t = 0, x_d = to·t.
-aqua::Maneuver surge_step(double from, double to, double duration) {
-  aqua::Maneuver m;
-  m.name = "test-surge-step";
-  m.duration = duration;
-  m.initial.nu[0] = from;
-  m.reference = [to](double t) {
-    aqua::Reference r;
-    r.velocity[0] = to;
-    r.position[0] = to * t;
-    return r;
-  };
-  m.tracked = aqua::state_index::u;
-  m.step_from = from;
-  m.step_to = to;
-  return m;
 }
 
 // On the ideal-force vehicle MBL cancels (2.6)'s nonlinear terms exactly, so the surge error

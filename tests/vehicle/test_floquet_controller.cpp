@@ -15,8 +15,11 @@
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/floquet_factors.hpp"
+#include "vehicle_maneuvers.hpp"
 
 namespace {
+
+using aqua::testing::surge_step;
 
 using aqua::Vector6;
 using std::numbers::pi;
@@ -121,25 +124,6 @@ double largest_modal_deviation(const LinearRun& run, const floquet::FloquetFacto
                                const std::vector<int>& modes) {
   return largest_modal_deviation(run, factors, modes,
                                  -Eigen::VectorXd::Ones(static_cast<Eigen::Index>(modes.size())));
-}
-
-// A surge step for the closed loop: u from `from` to `to` at t = 0, x_d = to·t (as
-// test_controllers.cpp's).
-aqua::Maneuver surge_step(double from, double to, double duration) {
-  aqua::Maneuver m;
-  m.name = "test-surge-step";
-  m.duration = duration;
-  m.initial.nu[0] = from;
-  m.reference = [to](double t) {
-    aqua::Reference r;
-    r.velocity[0] = to;
-    r.position[0] = to * t;
-    return r;
-  };
-  m.tracked = aqua::state_index::u;
-  m.step_from = from;
-  m.step_to = to;
-  return m;
 }
 
 // The settling time of Table 4-3 as lsiminfo defines it, on the one-period trailing average of u

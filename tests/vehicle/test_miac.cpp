@@ -17,8 +17,11 @@
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/linearize.hpp"
+#include "vehicle_maneuvers.hpp"
 
 namespace {
+
+using aqua::testing::surge_step;
 
 using aqua::Matrix6;
 using aqua::Vector6;
@@ -322,24 +325,6 @@ TEST(MiacTuning, VehicleGainsMeetTheOvershootLimitAreLocallyOptimalAndAreTheDefa
     }
     EXPECT_NEAR(aqua::miac_default_adaptive_gains()[i], r.gamma_A[i], 0.01 * r.gamma_A[i]) << i;
   }
-}
-
-// A surge step: u from `from` to `to` at t = 0, x_d = to·t (as in test_controllers.cpp).
-aqua::Maneuver surge_step(double from, double to, double duration) {
-  aqua::Maneuver m;
-  m.name = "test-surge-step";
-  m.duration = duration;
-  m.initial.nu[0] = from;
-  m.reference = [to](double t) {
-    aqua::Reference r;
-    r.velocity[0] = to;
-    r.position[0] = to * t;
-    return r;
-  };
-  m.tracked = aqua::state_index::u;
-  m.step_from = from;
-  m.step_to = to;
-  return m;
 }
 
 struct SurgeFigures {

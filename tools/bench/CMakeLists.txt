@@ -10,6 +10,7 @@ add_executable(bench_aqua_simulate bench_aqua_simulate.cpp)
 target_link_libraries(bench_aqua_simulate PRIVATE floquet::vehicle floquet_warnings)
 
 add_executable(bench_riccati bench_riccati.cpp)
+target_include_directories(bench_riccati PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(bench_riccati PRIVATE floquet::periodic floquet_warnings)
 target_compile_definitions(bench_riccati PRIVATE
   FLOQUET_SCIPY_RICCATI="${CMAKE_CURRENT_SOURCE_DIR}/scipy_riccati.py")

@@ -27,6 +27,8 @@
 
 #include <Eigen/Dense>
 
+#include "periodic_rotation.hpp"
+
 #include "floquet/constants.hpp"
 #include "floquet/periodic_riccati.hpp"
 #include "floquet/spectrum.hpp"
@@ -60,18 +62,7 @@ struct Case {
   std::vector<double> rates;  // ω_j (rad/s), one per 2×2 block
 
   MatrixXd rotation(double t, bool derivative) const {
-    const Eigen::Index n = V.rows();
-    MatrixXd D = MatrixXd::Identity(n, n);
-    if (derivative) D.setZero();
-    for (std::size_t j = 0; j < rates.size(); ++j) {
-      const double w = rates[j], c = std::cos(w * t), s = std::sin(w * t);
-      const auto i = static_cast<Eigen::Index>(2 * j);
-      if (derivative)
-        D.block(i, i, 2, 2) << -w * s, w * c, -w * c, -w * s;
-      else
-        D.block(i, i, 2, 2) << c, s, -s, c;
-    }
-    return V * D * V.transpose();
+    return floquet::testing::PeriodicRotation{V, rates}.value(t, derivative);
   }
 };
 

@@ -220,3 +220,26 @@ TEST(ClosedLoop, Table42GainsLoseTheAttitudeThroughThePaddlesTheRetunedGainsHold
 }
 
 }  // namespace
+
+namespace {
+
+// A current whose edges fall on update instants (5 s and 10 s at 0.05 s updates) does not add
+// updates: one every interval from 0 to the end, each at its own time.
+TEST(ClosedLoop, CurrentEdgesOnUpdateInstantsDoNotRepeatAnUpdate) {
+  const aqua::VehicleParameters p;
+  const aqua::PidController pid(aqua::aqua_model_gains());
+  aqua::Maneuver m = surge_step(0.5, 0.5, 12.0);
+  m.current.speed = 0.2;
+  m.current.direction = 0.25 * pi;
+  m.current.start = 5.0;
+  m.current.end = 10.0;
+  aqua::ClosedLoopOptions o;
+  o.ideal_force = true;
+  o.simulation.output_interval = 0.1;
+  const aqua::ClosedLoopResult r = aqua::run_closed_loop(p, pid, m, o);
+  ASSERT_EQ(r.updates.size(), 240u);
+  for (std::size_t k = 1; k < r.updates.size(); ++k)
+    EXPECT_NEAR(r.updates[k].input.t - r.updates[k - 1].input.t, 0.05, 1e-9) << k;
+}
+
+}  // namespace

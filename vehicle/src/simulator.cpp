@@ -89,10 +89,14 @@ std::vector<double> integration_breaks(double T, const Current& current, double 
     if (current.end > 0.0 && current.end < T) breaks.push_back(current.end);
   }
   if (update_interval > 0.0)
-    for (double t = update_interval; t < T - 1e-12; t += update_interval)
-      breaks.push_back(t);
+    for (long k = 1; k * update_interval < T - 1e-12; ++k)
+      breaks.push_back(k * update_interval);
   std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  // A current edge on an update instant is one break (else the commands would be updated twice,
+  // once on each side of a rounding-sized segment).
+  breaks.erase(
+      std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }),
+      breaks.end());
   return breaks;
 }
 

@@ -15,22 +15,21 @@ std::string number_text(double x) {
   return w.str();
 }
 
-// The closed loop rebuilt from the table as a consumer rebuilds it (floquet/gain_table.hpp).
-void write_table_check(JsonWriter& w, const PlacementResult& r) {
+}  // namespace
+
+void write_table_check(JsonWriter& w, const GainTableCheck& check, int phases, bool automatic) {
   w.key("table_check").begin_object();
-  w.key("phases").value(static_cast<int>(r.gains.size()));
-  w.key("phase_choice").value(r.automatic_grid ? "automatic" : "given");
+  w.key("phases").value(phases);
+  w.key("phase_choice").value(automatic ? "automatic" : "given");
   w.key("interpolation").value("trigonometric");
-  w.key("tolerance").value(r.table_check.tolerance);
-  w.key("largest_relative_deviation").value(r.table_check.largest_relative_deviation);
-  w.key("largest_deviation").value(r.table_check.largest_deviation);
+  w.key("tolerance").value(check.tolerance);
+  w.key("largest_relative_deviation").value(check.largest_relative_deviation);
+  w.key("largest_deviation").value(check.largest_deviation);
   w.key("achieved");
-  write_complex_list(w, r.table_check.achieved);
-  w.key("status").value(to_string(r.table_check.status));
+  write_complex_list(w, check.achieved);
+  w.key("status").value(to_string(check.status));
   w.end_object();
 }
-
-}  // namespace
 
 std::string gain_table_csv(const Model& model, const PlacementResult& r) {
   return gain_table_csv(model, r.grid_times, r.gains);
@@ -79,7 +78,7 @@ std::string gain_table_sidecar_json(const Model& model, const PlacementRequest& 
   w.key("achieved");
   write_complex_list(w, r.achieved);
   w.key("largest_deviation").value(r.largest_deviation);
-  write_table_check(w, r);
+  write_table_check(w, r.table_check, static_cast<int>(r.gains.size()), r.automatic_grid);
   w.key("Gc_conditioning").value(r.conditioning);
   w.key("Gc_conditioning_t").value(r.conditioning_time);
   w.key("K_harmonics").begin_object();

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "floquet/gain_table.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/pole_placement.hpp"
+#include "json_writer.hpp"
 
 namespace floquet::cli {
 
@@ -20,6 +22,10 @@ std::string gain_table_csv(const Model& model, const PlacementResult& result);
 // lqr`).
 std::string gain_table_csv(const Model& model, const std::vector<double>& times,
                            const std::vector<Eigen::MatrixXd>& gains);
+// The sidecar's `table_check` object: the closed loop rebuilt from a table of `phases` phases
+// (`automatic`: chosen by the 64…4096 search) as a consumer rebuilds it.
+void write_table_check(JsonWriter& w, const GainTableCheck& check, int phases, bool automatic);
+
 std::string gain_table_sidecar_json(const Model& model, const PlacementRequest& request,
                                     const PlacementResult& result);
 

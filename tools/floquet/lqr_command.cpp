@@ -61,20 +61,6 @@ LqrTable choose_table(const RiccatiProblem& problem, const LqrResult& lqr, int g
   return table;
 }
 
-void write_table_check(JsonWriter& w, const LqrTable& table) {
-  w.key("table_check").begin_object();
-  w.key("phases").value(table.check.phases);
-  w.key("phase_choice").value(table.automatic ? "automatic" : "given");
-  w.key("interpolation").value("trigonometric");
-  w.key("tolerance").value(table.check.tolerance);
-  w.key("largest_relative_deviation").value(table.check.largest_relative_deviation);
-  w.key("largest_deviation").value(table.check.largest_deviation);
-  w.key("achieved");
-  write_complex_list(w, table.check.achieved);
-  w.key("status").value(to_string(table.check.status));
-  w.end_object();
-}
-
 // X(t_k) on the Riccati grid; between the samples X is their trigonometric interpolant.
 void write_solution_samples(JsonWriter& w, const RiccatiResult& r) {
   w.key("X").begin_object();
@@ -113,7 +99,7 @@ std::string lqr_sidecar_json(const Model& model, const RiccatiSetup& setup, cons
   w.key("closed_loop_error_estimate").value(lqr.closed_loop.error_estimate);
   w.key("expected");  // what the table must reproduce (read by tests/tools/check_gain_table.py)
   write_complex_list(w, lqr.closed_loop.exponents);
-  write_table_check(w, table);
+  write_table_check(w, table.check, table.check.phases, table.automatic);
   write_solution_samples(w, r);
   w.key("status").value(to_string(lqr.status));
   w.key("warnings");

@@ -31,6 +31,7 @@ add_library(floquet_periodic
   src/floquet_factors.cpp
   src/gain_table.cpp
   src/pole_placement.cpp
+  src/staged_placement.cpp
   src/periodic_riccati.cpp
   src/linearize.cpp
   src/nonlinear_model_file.cpp

@@ -55,6 +55,7 @@ add_executable(test_periodic
   periodic/test_step_rules.cpp
   periodic/test_floquet_factors.cpp
   periodic/test_pole_placement.cpp
+  periodic/test_staged_placement.cpp
   periodic/test_gain_table.cpp
   periodic/test_linearize.cpp
   periodic/test_nonlinear_model_file.cpp
@@ -127,7 +128,8 @@ floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRate
   FloquetControllerSwim.OrbitOscillationIsTheTrimmedOrbitAboutItsMeanMotion
   FloquetControllerSwim.FullVehicleSurgeStepSettles
   FloquetControllerSwim.FullVehicleHoldsItsAttitudeFromAPerturbedStart
-  FloquetControllerSwim.AxisTargetsGoToTheModesOfTheirAxes)
+  FloquetControllerSwim.AxisTargetsGoToTheModesOfTheirAxes
+  FloquetControllerSwim.PaddleLoopDesignAlsoPlacesTheSurgeVelocityMode)
 
 add_executable(test_aqua_cli tools/test_aqua_cli.cpp)
 target_include_directories(test_aqua_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})

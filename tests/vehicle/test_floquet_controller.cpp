@@ -58,6 +58,14 @@ const aqua::FloquetController& controller() {
   return *swim_controller().controller;
 }
 
+// paddle_loop_options() without its second stage (the surge-velocity mode): the integrator modes
+// alone, whose modal coordinates decay exactly at their targets.
+aqua::FloquetControllerOptions first_stage_of_paddle_loop() {
+  aqua::FloquetControllerOptions o = aqua::paddle_loop_options();
+  o.gains.surge_velocity_exponent.reset();
+  return o;
+}
+
 // The controller on its own linear plant x' = A(t) x + B(t) (f − f*), x the deviation from a
 // zero reference (x_d = 0), with the controller evaluated at every RK4 stage (a continuous
 // controller) and the paddle phase a clock 2π t/P + δ_corners + phase_error.
@@ -188,7 +196,7 @@ TEST(FloquetControllerSwim, ControlledModesDecayAtThePlacedRateOnTheLinearPlant)
   EXPECT_LT(largest_modal_deviation(again, factors, modes), 1e-6);
 
   // Five modes at their axis targets, designed and run without F_y (its table row is zero).
-  const aqua::FloquetController five(parameters(), linearization(), aqua::paddle_loop_options());
+  const aqua::FloquetController five(parameters(), linearization(), first_stage_of_paddle_loop());
   EXPECT_EQ(five.gain(0.3).row(1).norm(), 0.0);
   const Eigen::VectorXd rates = five.placement().J_controlled.diagonal();
   const LinearRun without_fy =
@@ -433,19 +441,49 @@ TEST(FloquetControllerSwim, FullVehicleHoldsItsAttitudeFromAPerturbedStart) {
 TEST(FloquetControllerSwim, AxisTargetsGoToTheModesOfTheirAxes) {
   EXPECT_EQ(aqua::integrator_mode_axes(linearization().model),
             (std::vector<int>{0, 1, 2, 3, 4, 5}));
-  aqua::FloquetControllerOptions all_six = aqua::paddle_loop_options();
+  aqua::FloquetControllerOptions all_six = first_stage_of_paddle_loop();
   all_six.gains.without_sway_force = false;
   const aqua::FloquetController c(parameters(), linearization(), all_six);
   const Eigen::VectorXd placed = c.placement().J_controlled.diagonal();
   EXPECT_EQ(placed, *all_six.gains.axis_exponents);
   // Without F_y the sway mode (block 1) is left out and keeps its zero exponent.
-  const aqua::FloquetController five(parameters(), linearization(), aqua::paddle_loop_options());
+  const aqua::FloquetController five(parameters(), linearization(), first_stage_of_paddle_loop());
   EXPECT_EQ(five.placement().controlled_modes, (std::vector<int>{0, 2, 3, 4, 5}));
   EXPECT_EQ(Eigen::VectorXd(five.placement().J_controlled.diagonal()),
             (Eigen::VectorXd(5) << -1.0, -0.5, -0.5, -0.5, -0.5).finished());
   aqua::FloquetControllerOptions both = aqua::paddle_loop_options();
   both.gains.modes = {0, 1, 2, 3, 4, 5};
   EXPECT_THROW(aqua::FloquetController(parameters(), linearization(), both), floquet::InputError);
+}
+
+// The paddle-loop design places the surge-velocity mode too (second stage): the open-loop mode led
+// by u (−0.42 1/s at 0.5 m/s) is gone from the closed loop, −1 appears twice (X and u), the five
+// first-stage targets and the untouched modes stay, and the whole loop is verified as designed.
+TEST(FloquetControllerSwim, PaddleLoopDesignAlsoPlacesTheSurgeVelocityMode) {
+  const double surge = aqua::surge_velocity_mode_exponent(linearization().model);
+  EXPECT_NEAR(surge, -0.42, 0.01);
+  const aqua::FloquetController staged(parameters(), linearization(), aqua::paddle_loop_options());
+  const floquet::PlacementResult& p = staged.placement();
+  EXPECT_TRUE(p.converged()) << p.brief_report();
+  // The second stage's closed loop is A + B K̃₁ with K̃₁ a 64-phase interpolant: its check is
+  // accurate to ~1e-6 1/s (measured 1.2e-6), not the first stage's 1e-10.
+  EXPECT_LT(p.largest_deviation, 1e-5);
+  const auto count_near = [](const Eigen::VectorXcd& z, double value) {
+    int n = 0;
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+      n += std::abs(z[i] - value) < 1e-5 ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(count_near(p.achieved, -1.0), 2);
+  EXPECT_EQ(count_near(p.achieved, -0.5), 4);
+  EXPECT_EQ(count_near(p.achieved, surge), 0);
+  EXPECT_EQ(count_near(p.achieved, 0.0), 1);  // the sway position, not placed (no F_y)
+  // The table's F_y row stays zero; only F_x gained the second stage.
+  EXPECT_EQ(staged.gain(0.3).row(1).norm(), 0.0);
+  const aqua::FloquetController first(parameters(), linearization(), first_stage_of_paddle_loop());
+  const Eigen::MatrixXd change = staged.gain(0.3) - first.gain(0.3);
+  EXPECT_GT(change.row(0).norm(), 0.1);
+  EXPECT_LT(change.bottomRows(5).norm(), 1e-12);
 }
 
 }  // namespace

@@ -163,10 +163,8 @@ ClosedLoopResult run_loop(const VehicleParameters& parameters, const PaddleForce
   result.updates = loop.take_updates();
   if (loop.unrealised() > 0)
     result.warn("the paddles could not produce the commanded force at " +
-                    std::to_string(loop.unrealised()) + " of " +
-                    std::to_string(result.updates.size()) +
-                    " updates (they gave the closest force they could), " + loop.first_shortfall(),
-                floquet::Status::not_converged);
+                std::to_string(loop.unrealised()) + " of " + std::to_string(result.updates.size()) +
+                " updates (they gave the closest force they could), " + loop.first_shortfall());
   return result;
 }
 

@@ -6,6 +6,7 @@
 
 #include "floquet/errors.hpp"
 #include "floquet/floquet_factors.hpp"
+#include "floquet/staged_placement.hpp"
 #include "floquet/status.hpp"
 
 namespace aqua {
@@ -23,6 +24,9 @@ bool VehicleGainOptions::is_valid(std::string* why) const {
     check.require(exponents.empty() && modes.empty(), "axis_exponents",
                   "cannot be given together with exponents or modes");
   }
+  if (surge_velocity_exponent)
+    check.require(std::isfinite(*surge_velocity_exponent) && *surge_velocity_exponent < 0.0,
+                  "surge_velocity_exponent", "must be finite and < 0 (1/s)");
   check.require(phases >= 0, "phases", "must be >= 0 (0: automatic)")
       .require(harmonics >= 0, "harmonics", "must be >= 0");
   return check.ok();
@@ -31,6 +35,7 @@ bool VehicleGainOptions::is_valid(std::string* why) const {
 namespace {
 
 constexpr int sway_axis = 1, sway_input = 1;  // Y among (X, Y, Z, φ, θ, ψ); F_y among the inputs
+constexpr int surge_state = 0, surge_input = 0;  // u among the states, F_x among the inputs
 
 // B(t) without input column `drop` (harmonic series kept when B has one).
 floquet::PeriodicMatrix without_column(const floquet::PeriodicMatrix& B, Eigen::Index drop) {
@@ -90,7 +95,25 @@ std::vector<int> mode_axes(const floquet::FloquetFactors& f, const std::vector<i
   return axes;
 }
 
+double surge_velocity_exponent_of(const floquet::FloquetFactors& f, const std::string& source) {
+  const std::vector<int> integrators = integrator_modes_of(f, source);
+  const Eigen::MatrixXd inverse = f.F_inverse(0.0);
+  for (int k = 0; k < static_cast<int>(f.blocks().size()); ++k) {
+    const floquet::ModalBlock& b = f.blocks()[k];
+    if (b.size != 1 || std::find(integrators.begin(), integrators.end(), k) != integrators.end())
+      continue;
+    Eigen::Index largest = 0;
+    inverse.row(b.start).cwiseAbs().maxCoeff(&largest);
+    if (largest == surge_state) return b.exponent.real();
+  }
+  throw floquet::InputError(source, "modes", "the model has no real mode led by the surge speed");
+}
+
 }  // namespace
+
+double surge_velocity_mode_exponent(const floquet::Model& model, const std::string& source) {
+  return surge_velocity_exponent_of(floquet::compute_floquet_factors(model.A), source);
+}
 
 std::vector<int> integrator_modes(const floquet::Model& model, const std::string& source) {
   return integrator_modes_of(floquet::compute_floquet_factors(model.A), source);
@@ -137,13 +160,18 @@ floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
   floquet::PlacementOptions placement;
   placement.grid = options.phases;
   placement.harmonics = options.harmonics;
-  if (options.without_sway_force) {
-    if (model.B->cols() != 6)
-      throw floquet::InputError(source, "B", "without_sway_force needs the six body-force inputs");
-    return floquet::place_exponents(model.A, without_column(*model.B, sway_input), request,
-                                    placement);
-  }
-  return floquet::place_exponents(model.A, *model.B, request, placement);
+  if (options.without_sway_force && model.B->cols() != 6)
+    throw floquet::InputError(source, "B", "without_sway_force needs the six body-force inputs");
+  const floquet::PeriodicMatrix B =
+      options.without_sway_force ? without_column(*model.B, sway_input) : *model.B;
+  const floquet::PlacementResult first = floquet::place_exponents(model.A, B, request, placement);
+  if (!options.surge_velocity_exponent) return first;
+  // Stage two: the surge-velocity mode keeps its open-loop exponent in the first closed loop.
+  floquet::PlacementStage surge;
+  surge.from = {surge_velocity_mode_exponent(model, source)};
+  surge.exponents = {*options.surge_velocity_exponent};
+  surge.inputs = {surge_input};
+  return floquet::place_more_exponents(model.A, B, first, surge, placement);
 }
 
 }  // namespace aqua

@@ -52,8 +52,11 @@ struct ClosedLoopResult : floquet::Outcome {
   std::vector<std::string> diagnostic_names;
   SimulationResult simulation;  // samples every simulation.output_interval
   std::vector<ControlUpdate> updates;
-  // status: converged; not_converged with a warning when the paddles could not produce the
-  // commanded force at some updates ("... at 12 of 601 updates ..., first at t = 1.35 s: ...").
+  // status: converged. A warning when the paddles could not produce the commanded force at some
+  // updates ("... at 12 of 601 updates ..., first at t = 1.35 s: ..."): saturation is the
+  // actuators' limit, part of the plant, and the run is still the vehicle's true response, so
+  // it does not change the status (a controller that asks for more than the paddles give at a
+  // step's first instants is not a failed run).
   // "converged: pid on surge-step, 30 s, 600 updates, final u 0.5003 m/s"
   std::string brief_report() const;
 };

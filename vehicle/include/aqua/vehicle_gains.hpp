@@ -39,6 +39,13 @@ struct VehicleGainOptions {
   // five inputs: K_x is 5×12 over (F_x, F_z, M_x, M_y, M_z). With axis_exponents its Y entry is
   // unused; without, the five modes get critically_damped_exponent.
   bool without_sway_force = false;
+  // Also place the surge-velocity mode (1/s, real, < 0): the open-loop mode whose row of F⁻¹(0)
+  // is largest at u (surge_velocity_mode_exponent(), −0.42 1/s at 0.5 m/s). It is not among
+  // η1–η6, and placing it together with the X mode is impossible (both act through F_x alone:
+  // G_c singular), so it is placed in a second stage on the first stage's closed loop, through
+  // F_x (floquet/staged_placement.hpp), which keeps η1–η6 where the first stage put them.
+  // nullopt: the thesis's design, the mode keeps its exponent.
+  std::optional<double> surge_velocity_exponent;
   int phases = 0;     // gain-table phase points; 0: automatic (PlacementOptions::grid)
   int harmonics = 8;  // highest order of the K_x(t) harmonic fit (PlacementOptions::harmonics)
 
@@ -57,14 +64,21 @@ std::vector<int> integrator_modes(const floquet::Model& model, const std::string
 // when two modes claim one axis.
 std::vector<int> integrator_mode_axes(const floquet::Model& model, const std::string& source = "");
 
+// The exponent (1/s) of the surge-velocity mode: the 1×1 block, not an integrator mode, whose row
+// of F⁻¹(0) has its largest |entry| at u (state 0). Throws as integrator_modes(), and
+// InputError(source, "modes", …) when no such block exists.
+double surge_velocity_mode_exponent(const floquet::Model& model, const std::string& source = "");
+
 // The placement request the options describe for this model (the defaults filled in).
 floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
                                                     const VehicleGainOptions& options,
                                                     const std::string& source = "");
 
 // place_exponents(model.A, model.B, vehicle_placement_request(...)) (B without its F_y column
-// when without_sway_force). Throws InputError for
-// invalid options or a model without B, and as integrator_modes() and place_exponents().
+// when without_sway_force), then, with surge_velocity_exponent, the second stage on its closed
+// loop (the table is the sum of the two; expected/achieved those of the whole loop). Throws
+// InputError for invalid options or a model without B, and as integrator_modes() and
+// place_exponents().
 floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
                                             const VehicleGainOptions& options,
                                             const std::string& source = "");

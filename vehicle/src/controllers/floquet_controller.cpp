@@ -85,6 +85,7 @@ FloquetControllerOptions paddle_loop_options() {
   FloquetControllerOptions o;
   o.gains.axis_exponents = (Vector6() << -1.0, -1.0, -0.5, -0.5, -0.5, -0.5).finished();
   o.gains.without_sway_force = true;
+  o.gains.surge_velocity_exponent = critically_damped_exponent;
   return o;
 }
 

@@ -55,9 +55,12 @@ struct FloquetControllerOptions {
 // The targets for the closed loop through the paddles (reverse model on the PaddleForceMap): the
 // thesis's −1 1/s on the X integrator mode, −0.5 1/s on Z, φ, θ, ψ, designed without F_y
 // (VehicleGainOptions::without_sway_force: the paddles turn F_y into yaw, 2.26), so the sway
-// position mode is not placed. Measured on the surge step: with −1 on all six the heave–pitch
-// loop diverges (|θ| 0.83 rad by t = 28 s), and from a perturbed start (Y, Z, φ, θ, ψ = 0.05)
-// −1 on φ and ψ diverges too (|ψ| 3.7 rad); these targets hold both. docs/controllers-floquet.md.
+// position mode is not placed; and the surge-velocity mode placed too, at −1 1/s, in a second
+// stage (VehicleGainOptions::surge_velocity_exponent; open loop −0.42 1/s, which bounds the surge
+// step's settling at ~8.3 s when it is left alone, 5.2 s placed). Measured on the surge step: with
+// −1 on all six the heave–pitch loop diverges (|θ| 0.83 rad by t = 28 s), and from a perturbed
+// start (Y, Z, φ, θ, ψ = 0.05) −1 on φ and ψ diverges too (|ψ| 3.7 rad); these targets hold both.
+// docs/controllers-floquet.md.
 FloquetControllerOptions paddle_loop_options();
 
 class FloquetController final : public Controller {

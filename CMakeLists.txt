@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -49,6 +50,8 @@ add_subdirectory(periodic)
 add_subdirectory(vehicle)
 add_subdirectory(tools)
 add_subdirectory(examples/programs)
+
+include(FloquetInstall)
 
 if(FLOQUET_BUILD_TESTS)
   enable_testing()

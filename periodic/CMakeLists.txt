@@ -37,7 +37,10 @@ add_library(floquet_periodic
   src/periodic_lyapunov.cpp src/periodic_h2_norm.cpp src/stein_equation.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
-target_include_directories(floquet_periodic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(floquet_periodic PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# POSITION_INDEPENDENT_CODE: the static library also goes into the Python module (a shared object).
+set_target_properties(floquet_periodic PROPERTIES EXPORT_NAME periodic POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE floquet_warnings floquet::yaml yaml-cpp Threads::Threads Boost::headers muparser::muparser)
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> yaml-cpp Threads::Threads Boost::headers muparser::muparser)

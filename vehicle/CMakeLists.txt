@@ -30,7 +30,10 @@ add_library(floquet_vehicle
   src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
-target_include_directories(floquet_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(floquet_vehicle PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# POSITION_INDEPENDENT_CODE: the static library also goes into the Python module (a shared object).
+set_target_properties(floquet_vehicle PROPERTIES EXPORT_NAME vehicle POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_vehicle
   PUBLIC floquet::periodic Eigen3::Eigen
-  PRIVATE floquet_warnings floquet::yaml floquet::linalg yaml-cpp Boost::headers Threads::Threads)
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> floquet::linalg yaml-cpp Boost::headers Threads::Threads)

@@ -11,8 +11,9 @@
 
 #include "floquet/errors.hpp"
 
-#ifndef FLOQUET_PLOT_DIR
-#error "FLOQUET_PLOT_DIR must name the folder of the plot scripts (tools/CMakeLists.txt)"
+#ifndef FLOQUET_PLOT_DIR_FROM_BIN
+#error \
+    "FLOQUET_PLOT_DIR_FROM_BIN must name the plot scripts' folder relative to the programs' (tools/CMakeLists.txt)"
 #endif
 
 extern char** environ;
@@ -52,12 +53,18 @@ struct FileActions {
 
 }  // namespace
 
-const char* plot_directory() {
-  return FLOQUET_PLOT_DIR;
+std::filesystem::path plot_directory() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  if (ec)
+    throw InputError("", "plot",
+                     "cannot locate the program to find its plot scripts: " + ec.message());
+  return (program.parent_path() / FLOQUET_PLOT_DIR_FROM_BIN).lexically_normal();
 }
 
 void run_plot_script(const std::string& script_name, const std::vector<std::string>& arguments) {
-  const std::filesystem::path script = std::filesystem::path(plot_directory()) / script_name;
+  const std::filesystem::path script = plot_directory() / script_name;
   if (::access(python, X_OK) != 0)
     throw InputError("", "plot",
                      std::string(python) +

@@ -2,15 +2,16 @@
 // processes of the command-line programs.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace floquet::cli {
 
-// The folder of the plot scripts: the compile definition FLOQUET_PLOT_DIR, which
-// tools/CMakeLists.txt points at the source folder tools/plot/. An install step will have to
-// change it to the installed location of the scripts (e.g. share/floquet/plot/).
-const char* plot_directory();
+// The folder of the plot scripts, relative to the running program (/proc/self/exe): the compile
+// definition FLOQUET_PLOT_DIR_FROM_BIN, e.g. ../share/floquet/plot, which holds in the build tree
+// (build/bin/ and build/share/floquet/plot/) and in an installed prefix alike.
+std::filesystem::path plot_directory();
 
 // Runs `/usr/bin/python3 <plot_directory()>/<script_name> arguments...` (posix_spawn, no shell),
 // with its standard output and error captured, and waits for it. Throws InputError when

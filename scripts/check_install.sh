@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# CI (scripts/check.sh, after the test suite): installs the build to a temporary prefix, then
+#  - checks what was installed (the programs, the plot scripts, the CMake package; no private
+#    headers, no tests or benchmarks),
+#  - builds examples/consumer/ out of tree against it with find_package(floquet) and checks its
+#    exponents of examples/models/markus-yamabe.yaml against the exact +1/2 and -1,
+#  - runs the installed floquet with --plot (when matplotlib is installed), which must find its
+#    script under PREFIX/share/floquet/plot/,
+#  - imports the installed Python module, when it was built, and checks the same exponents.
+#   scripts/check_install.sh [BUILD_DIR]     (default: build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+fail() { echo "check_install: FAILED: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (see above)"
+for f in bin/floquet bin/aqua lib/libfloquet_periodic.a lib/cmake/floquet/floquetConfig.cmake \
+  lib/cmake/floquet/floquetConfigVersion.cmake lib/cmake/floquet/floquetTargets.cmake \
+  include/floquet/exponents.hpp include/floquet/linalg/expm.hpp include/aqua/params.hpp \
+  share/floquet/plot/plot_multipliers.py; do
+  [ -e "$prefix/$f" ] || fail "$f was not installed"
+done
+for f in include/floquet/internal bin/test_cli bin/bench_monodromy bin/make_synthetic_models; do
+  [ ! -e "$prefix/$f" ] || fail "$f must not be installed"
+done
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+generator=()
+if command -v ninja >/dev/null; then generator=(-G Ninja); fi
+cmake -S examples/consumer -B "$work/consumer" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" "${launcher[@]}" >"$work/configure.log" ||
+  { cat "$work/configure.log"; fail "configuring examples/consumer"; }
+cmake --build "$work/consumer" -j2 >"$work/build.log" ||
+  { cat "$work/build.log"; fail "building examples/consumer"; }
+
+# The first two lines are "real imaginary" of the exponents, largest real part first.
+check_markus_yamabe() {  # $1: the output to check, $2: who made it
+  echo "$1" | /usr/bin/python3 -c '
+import sys
+rows = [line.split() for line in sys.stdin.read().splitlines()[:2]]
+got = [complex(float(r[0]), float(r[1])) for r in rows]
+exact = [0.5, -1.0]
+error = max(abs(g - e) for g, e in zip(got, exact))
+print(f"{sys.argv[1]}: exponents {got[0].real:.12g}, {got[1].real:.12g} (exact 0.5, -1; error {error:.1e})")
+sys.exit(0 if error < 1e-9 else 1)' "$2" || fail "$2: wrong exponents"
+}
+model=examples/models/markus-yamabe.yaml
+check_markus_yamabe "$("$work/consumer/model_exponents" "$model")" "consumer model_exponents"
+mass=$("$work/consumer/vehicle_mass") || fail "consumer vehicle_mass"
+echo "consumer vehicle_mass: $mass kg"
+
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  "$prefix/bin/floquet" exponents "$model" --plot "$work/multipliers.png" >/dev/null ||
+    fail "the installed floquet could not run its plot script"
+  [ -s "$work/multipliers.png" ] || fail "the installed floquet wrote no plot"
+  echo "installed floquet --plot: found share/floquet/plot/plot_multipliers.py"
+fi
+
+python_dir=$(find "$prefix" -name "floquet*.so" -path "*python3*" -printf '%h\n' | head -n 1)
+if [ -n "$python_dir" ]; then
+  out=$(PYTHONPATH="$python_dir" /usr/bin/python3 -c '
+import floquet, sys
+r = floquet.exponents(sys.argv[1])
+for z in r.exponents: print(z.real, z.imag)' "$model") || fail "importing the installed Python module"
+  check_markus_yamabe "$out" "installed Python module (${python_dir#"$prefix"/})"
+fi
+echo "check_install: OK (prefix $prefix, removed)"

@@ -16,6 +16,9 @@ option(FLOQUET_BUILD_TESTS "Build the test suite" ON)
 option(FLOQUET_BUILD_BENCHMARKS "Build the benchmarks under tools/bench" ON)
 option(FLOQUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLOQUET_WERROR "Treat warnings as errors" OFF)
+option(FLOQUET_BUILD_PYTHON "Build the Python module floquet when pybind11 is found" ON)
+set(FLOQUET_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+  "where `cmake --install` puts the Python module, relative to the prefix")
 
 # All executables in one place so the README commands and tests can name them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -51,6 +54,23 @@ add_subdirectory(vehicle)
 add_subdirectory(tools)
 add_subdirectory(examples/programs)
 
+# The Python module, with Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise (a
+# python3 earlier on PATH, e.g. pyenv's, would lack python3-numpy).
+if(FLOQUET_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "floquet: pybind11 or the Python development files not found; no Python module")
+  endif()
+endif()
 include(FloquetInstall)
 
 if(FLOQUET_BUILD_TESTS)

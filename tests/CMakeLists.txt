@@ -179,5 +179,13 @@ set_tests_properties(PlotScripts.SyntheticChartsAndBadInput CheckMathieuChart.Se
   PROPERTIES LABELS "cli;slow" TIMEOUT 300)
 floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 
+# The Python module's pytest suite (tests/python/), on the build tree's module, when it is built.
+if(TARGET floquet_python)
+  add_test(NAME Python.Bindings
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
+  set_tests_properties(Python.Bindings PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:floquet_python>;FLOQUET_CLI=$<TARGET_FILE:floquet>;FLOQUET_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/models;FLOQUET_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data")
+endif()
+
 # After every gtest_discover_tests() call, so that ctest reads it after the discovered tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${FLOQUET_SLOW_LABELS_FILE})

@@ -33,6 +33,10 @@ if(FLOQUET_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Only the shared libraries a program calls become its dependencies (a static library's private
+# dependency that the program's objects never reach is not loaded at start).
+add_link_options(LINKER:--as-needed)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(BLA_VENDOR OpenBLAS)
 find_package(BLAS REQUIRED)

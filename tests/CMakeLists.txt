@@ -179,6 +179,12 @@ set_tests_properties(PlotScripts.SyntheticChartsAndBadInput CheckMathieuChart.Se
   PROPERTIES LABELS "cli;slow" TIMEOUT 300)
 floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 
+# Issue 16 item 14: the programs load one BLAS/LAPACK library and no Open MPI at start.
+add_test(NAME Startup.OneBlasAndNoMpiLoaded
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_loaded_libraries.py
+    $<TARGET_FILE:floquet> $<TARGET_FILE:aqua>)
+set_tests_properties(Startup.OneBlasAndNoMpiLoaded PROPERTIES LABELS cli)
+
 # The Python module's pytest suite (tests/python/), on the build tree's module, when it is built.
 if(TARGET floquet_python)
   add_test(NAME Python.Bindings

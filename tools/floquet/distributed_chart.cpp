@@ -2,15 +2,15 @@
 
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <vector>
 
 #include "floquet/errors.hpp"
 
 #ifdef FLOQUET_WITH_MPI
-// The C API only (OpenMPI and MPICH otherwise pull in their deprecated C++ bindings).
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include <dlfcn.h>
+
+#include "mpi_api.hpp"
 #endif
 
 namespace floquet::cli {
@@ -60,10 +60,11 @@ void unpack(const std::vector<double>& data, Chart& part) {
 }
 
 // Rank 0 receives every rank's packed points.
-std::vector<double> gather(const std::vector<double>& mine, int rank, int size) {
-  int count = static_cast<int>(mine.size());
+std::vector<double> gather(const FloquetMpiApi& mpi, const std::vector<double>& mine, int rank,
+                           int size) {
+  const int count = static_cast<int>(mine.size());
   std::vector<int> counts(size), offsets(size);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  mpi.gather_counts(count, counts.data());
   std::vector<double> all;
   if (rank == 0) {
     int total = 0;
@@ -71,9 +72,26 @@ std::vector<double> gather(const std::vector<double>& mine, int rank, int size) 
       offsets[r] = total, total += counts[r];
     all.resize(static_cast<std::size_t>(total));
   }
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, MPI_COMM_WORLD);
+  mpi.gather_doubles(mine.data(), count, all.data(), counts.data(), offsets.data());
   return all;
+}
+
+// The plugin next to the program (FLOQUET_MPI_PLUGIN_FROM_BIN, e.g. ../lib/floquet/…), loaded
+// RTLD_GLOBAL because Open MPI's own components expect libmpi's symbols to be global.
+const FloquetMpiApi& load_mpi_plugin() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path plugin = (program.parent_path() / FLOQUET_MPI_PLUGIN_FROM_BIN).lexically_normal();
+  void* handle = ec ? nullptr : ::dlopen(plugin.c_str(), RTLD_NOW | RTLD_GLOBAL);
+  if (handle == nullptr)
+    throw InputError(plugin.string(), "mpirun",
+                     std::string("cannot load the MPI plugin: ") +
+                         (ec ? ec.message() : std::string(::dlerror())));
+  using Entry = const FloquetMpiApi* (*)();
+  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "floquet_mpi_api"));
+  if (entry == nullptr) throw InputError(plugin.string(), "mpirun", "not a floquet MPI plugin");
+  return *entry();
 }
 
 }  // namespace
@@ -81,12 +99,9 @@ std::vector<double> gather(const std::vector<double>& mine, int rank, int size) 
 std::optional<Chart> distributed_chart(const ModelAtParameters& model_at,
                                        const std::vector<ChartAxis>& axes, ChartOptions options,
                                        bool& failed) {
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) MPI_Init(nullptr, nullptr);
+  const FloquetMpiApi& mpi = load_mpi_plugin();
   int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  mpi.start(&rank, &size);
   options.part = rank;
   options.part_count = size;
   if (rank != 0) options.progress = nullptr;
@@ -97,16 +112,14 @@ std::optional<Chart> distributed_chart(const ModelAtParameters& model_at,
   } catch (...) {
     failure = std::current_exception();
   }
-  int mine = failure ? 1 : 0, any = 0;
-  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  if (any) {
-    MPI_Finalize();
+  if (mpi.any(failure ? 1 : 0)) {
+    mpi.finish();
     failed = true;
     if (failure) std::rethrow_exception(failure);
     return std::nullopt;
   }
-  const std::vector<double> all = gather(pack(part), rank, size);
-  MPI_Finalize();
+  const std::vector<double> all = gather(mpi, pack(part), rank, size);
+  mpi.finish();
   if (rank != 0) return std::nullopt;
   unpack(all, part);
   return merge_chart_parts({part});

@@ -59,8 +59,9 @@ add_subdirectory(tools)
 add_subdirectory(examples/programs)
 
 # The Python module, with Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise (a
-# python3 earlier on PATH, e.g. pyenv's, would lack python3-numpy).
-if(FLOQUET_BUILD_PYTHON)
+# python3 earlier on PATH, e.g. pyenv's, would lack python3-numpy). Not in a sanitizer build: an
+# ASan module cannot be imported into an interpreter that was not started with the ASan runtime.
+if(FLOQUET_BUILD_PYTHON AND NOT FLOQUET_SANITIZE)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)
   endif()

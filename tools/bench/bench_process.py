@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Whole-process timing (issue 16 item 14): `floquet exponents MODEL` as a user runs it, start-up,
 file reading and output included, against the whole scipy baseline process
-(`/usr/bin/python3 tools/bench/scipy_npass.py`, interpreter start and imports included), measured
-in the same run with the two interleaved; also `floquet --help` and `aqua --help` alone.
+(`/usr/bin/python3 tools/bench/scipy_npass.py`, interpreter start and imports included, without
+the OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE settings that slow numpy), measured in the same run
+with the two interleaved; also `floquet --help` and `aqua --help` alone. The floquet programs run
+in the caller's environment (note: without OPENBLAS_CORETYPE, OpenBLAS detects the CPU at every
+start, which costs a virtual machine several milliseconds).
 
     tools/bench/bench_process.py [--bin build/bin] [--model MODEL.yaml] [--runs 40]
 
@@ -65,7 +68,10 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         commands = {
             "floquet exponents": [floquet, "exponents", str(model), "--json"],
-            "scipy n-pass": ["/usr/bin/python3", str(HERE / "scipy_npass.py"),
+            # As in bench_monodromy: the OPENBLAS_* settings of the development machine slow
+            # numpy, so the baseline runs without them (its best conditions).
+            "scipy n-pass": ["env", "-u", "OPENBLAS_CORETYPE", "-u", "OPENBLAS_L2_SIZE",
+                             "/usr/bin/python3", str(HERE / "scipy_npass.py"),
                              str(scipy_model(model, folder)), "1"],
             "floquet --help": [floquet, "--help"],
             "aqua --help": [aqua, "--help"],

@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,6 +16,9 @@ option(FLOQUET_BUILD_TESTS "Build the test suite" ON)
 option(FLOQUET_BUILD_BENCHMARKS "Build the benchmarks under tools/bench" ON)
 option(FLOQUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLOQUET_WERROR "Treat warnings as errors" OFF)
+option(FLOQUET_BUILD_PYTHON "Build the Python module floquet when pybind11 is found" ON)
+set(FLOQUET_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+  "where `cmake --install` puts the Python module, relative to the prefix")
 
 # All executables in one place so the README commands and tests can name them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -28,6 +32,10 @@ if(FLOQUET_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Only the shared libraries a program calls become its dependencies (a static library's private
+# dependency that the program's objects never reach is not loaded at start).
+add_link_options(LINKER:--as-needed)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(BLA_VENDOR OpenBLAS)
@@ -49,6 +57,26 @@ add_subdirectory(periodic)
 add_subdirectory(vehicle)
 add_subdirectory(tools)
 add_subdirectory(examples/programs)
+
+# The Python module, with Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise (a
+# python3 earlier on PATH, e.g. pyenv's, would lack python3-numpy). Not in a sanitizer build: an
+# ASan module cannot be imported into an interpreter that was not started with the ASan runtime.
+if(FLOQUET_BUILD_PYTHON AND NOT FLOQUET_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "floquet: pybind11 or the Python development files not found; no Python module")
+  endif()
+endif()
+include(FloquetInstall)
 
 if(FLOQUET_BUILD_TESTS)
   enable_testing()

@@ -20,6 +20,7 @@ add_library(floquet_periodic
   src/model_expressions.cpp
   src/parametric_model.cpp
   src/matrix_market.cpp
+  src/input_limits.cpp
   src/atomic_file.cpp
   src/step_rules.cpp
   src/pim_rule.cpp

@@ -58,6 +58,7 @@ add_executable(test_periodic
   periodic/test_gain_table.cpp
   periodic/test_linearize.cpp
   periodic/test_nonlinear_model_file.cpp
+  periodic/test_input_limits.cpp
   periodic/test_status.cpp
   periodic/test_spectrum.cpp
   periodic/test_chart.cpp
@@ -112,7 +113,7 @@ target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
 floquet_add_gtests(test_vehicle unit)
 floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.SimulatedMeanForceMatchesTheCommand
-  AquaThrustMap.MatchesTheForwardModelBetweenNodes
+  AquaThrustMap.MatchesTheForwardModelBetweenNodes ReferenceFile.LimitsOnLinesRowsAndTheKindOfFile
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
   VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple
@@ -181,3 +182,47 @@ floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 
 # After every gtest_discover_tests() call, so that ctest reads it after the discovered tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${FLOQUET_SLOW_LABELS_FILE})
+
+# Reliability harness (issue 19, docs/reliability.md).
+# Mutation fuzzers of the input formats and the command lines (tests/fuzz/fuzz_inputs.py): fixed
+# seeds, FLOQUET_FUZZ_CASES cases per format; every case must exit 0, 1 or 2 within the time
+# bound, without a signal, a sanitizer report or output left on failure. Label fuzz (and slow).
+set(FLOQUET_FUZZ_CASES 100 CACHE STRING "cases per format of each fuzz test (CI: scripts/check.sh)")
+set(FLOQUET_FUZZ_TIMEOUT 20 CACHE STRING "seconds per fuzz case before it counts as a hang")
+foreach(format IN ITEMS model nonlinear vehicle arguments)
+  add_test(NAME Fuzz.${format}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py
+      --floquet $<TARGET_FILE:floquet> --aqua $<TARGET_FILE:aqua>
+      --source-dir ${PROJECT_SOURCE_DIR} --target ${format} --cases ${FLOQUET_FUZZ_CASES}
+      --timeout ${FLOQUET_FUZZ_TIMEOUT} --jobs 1)
+  set_tests_properties(Fuzz.${format} PROPERTIES LABELS "fuzz;slow" TIMEOUT 1200)
+endforeach()
+if(FLOQUET_LIBFUZZER)
+  add_subdirectory(fuzz)
+endif()
+# The crashes the fuzzers found, kept as regression files: each must exit 0, 1 or 2 cleanly.
+add_test(NAME Fuzz.regressions
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_regressions.py
+    --floquet $<TARGET_FILE:floquet> --aqua $<TARGET_FILE:aqua>
+    --folder ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions)
+set_tests_properties(Fuzz.regressions PROPERTIES LABELS "fuzz" TIMEOUT 300)
+
+# Under `ulimit -v` too small for the problem the programs exit 1 with "out of memory", never
+# abort. Not with the sanitizers, which reserve terabytes of address space.
+if(NOT FLOQUET_SANITIZE AND NOT FLOQUET_SANITIZE_THREAD)
+  add_test(NAME MemoryLimit.OutOfMemoryExitsOneWithOneLine
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/memory_limit_test.sh $<TARGET_FILE:floquet>)
+  set_tests_properties(MemoryLimit.OutOfMemoryExitsOneWithOneLine PROPERTIES LABELS cli TIMEOUT 120)
+endif()
+
+# The tests whose code runs on several threads (stepping, charts, concurrent instantiation of a
+# parametric model, the paddle force map): under ThreadSanitizer (FLOQUET_SANITIZE_THREAD=ON) they
+# are one test per binary, label tsan (scripts/check.sh builds only these two binaries).
+if(FLOQUET_SANITIZE_THREAD)
+  add_test(NAME ThreadSanitizer.periodic COMMAND test_periodic
+    --gtest_filter=Monodromy.FactorsAreIdenticalForAnyThreadCount:Exponents.ResultsDoNotDependOnTheThreadCount:Chart.*:ParametricModel.ConcurrentInstantiationGivesTheSequentialResults)
+  add_test(NAME ThreadSanitizer.vehicle COMMAND test_vehicle
+    --gtest_filter=PaddleForceMap.MatchesTheSteadyStatesBetweenNodes)
+  set_tests_properties(ThreadSanitizer.periodic ThreadSanitizer.vehicle PROPERTIES
+    LABELS tsan TIMEOUT 900 ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+endif()

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
 
 namespace floquet {
 namespace {
@@ -48,10 +48,11 @@ Banner read_banner(const std::string& line, const std::string& file) {
 // for the messages.
 class DataLines {
  public:
-  DataLines(std::ifstream& in, std::string file) : in_(in), file_(std::move(file)) {}
+  DataLines(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
   bool next(std::string& out) {
     while (std::getline(in_, out)) {
       ++line_number_;
+      input_limits::check_line(out, file_, line_number_);
       const auto first = out.find_first_not_of(" \t\r");
       if (first == std::string::npos || out[first] == '%') continue;
       return true;
@@ -71,7 +72,7 @@ class DataLines {
   }
 
  private:
-  std::ifstream& in_;
+  std::istream& in_;
   std::string file_, line_;
   int line_number_ = 1;
 };
@@ -87,8 +88,14 @@ void read_sizes(DataLines& lines, const Banner& b, long& rows, long& cols, long&
   } else if (!(sizes >> rows >> cols) || rows <= 0 || cols <= 0) {
     lines.fail("bad size line '" + line + "'");
   }
-  if (rows > 100000 || cols > 100000 || static_cast<double>(rows) * cols > 2.5e8)
-    lines.fail("matrix too large to hold densely");
+  // Checked before anything is allocated: a three-line file may declare any size.
+  if (static_cast<double>(rows) * static_cast<double>(cols) > input_limits::matrix_entries)
+    lines.fail("a " + std::to_string(rows) + "x" + std::to_string(cols) +
+               " matrix exceeds the limit of " +
+               std::to_string(static_cast<long>(input_limits::matrix_entries)) + " entries");
+  if (static_cast<double>(entries) > input_limits::matrix_entries)
+    lines.fail(std::to_string(entries) + " entries exceed the limit of " +
+               std::to_string(static_cast<long>(input_limits::matrix_entries)));
   if (b.symmetry != "general" && rows != cols) lines.fail("a symmetric matrix must be square");
 }
 
@@ -125,10 +132,10 @@ void read_coordinates(DataLines& lines, const Banner& b, long entries, Eigen::Ma
 
 Eigen::MatrixXd read_matrix_market(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(file, "", "cannot open Matrix Market file");
+  std::istringstream in(input_limits::read_file(path, "Matrix Market file"));
   std::string line;
   if (!std::getline(in, line)) throw InputError(file, "", "empty Matrix Market file", 1);
+  input_limits::check_line(line, file, 1);
   const Banner banner = read_banner(line, file);
   DataLines lines(in, file);
   long rows = 0, cols = 0, entries = 0;

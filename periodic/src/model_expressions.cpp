@@ -5,6 +5,7 @@
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
+#include "floquet/input_limits.hpp"
 
 namespace floquet::detail {
 namespace {
@@ -31,6 +32,7 @@ double ModelExpressions::add(const EntryPlace& place, const std::string& field, 
                              const std::string& expression) {
   if (expression.find_first_not_of(" \t") == std::string::npos)
     throw InputError(source_, field, "empty expression", line);
+  input_limits::check_expression(expression, source_, field, line);
   Entry e{place, field, expression, line, std::make_unique<mu::Parser>()};
   double value = 0.0;
   try {

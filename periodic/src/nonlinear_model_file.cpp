@@ -10,6 +10,7 @@
 
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
 #include "floquet/internal/yaml_reader.hpp"
 
 namespace floquet {
@@ -183,6 +184,8 @@ class NonlinearReader : public detail::YamlReader {
     e->t = 0.0;
     for (std::size_t i = 0; i < m.inputs.size(); ++i) {
       const std::string field = "inputs[" + std::to_string(i) + "].nominal";
+      input_limits::check_expression(m.nominal_inputs[i], file(), field,
+                                     line_of(input_nodes[i]["nominal"]));
       try {
         prepare(m, *e, e->nominal[i], false);
         e->nominal[i].SetExpr(m.nominal_inputs[i]);
@@ -200,6 +203,7 @@ class NonlinearReader : public detail::YamlReader {
     for (std::size_t k = 0; k < m.states.size(); ++k) {
       const std::string field = "equations." + m.states[k];
       double value = 0.0;
+      input_limits::check_expression(m.equations[k], file(), field, line_of(equation_nodes[k]));
       try {
         prepare(m, *e, e->equations[k], true);
         e->equations[k].SetExpr(m.equations[k]);

@@ -12,6 +12,7 @@
 #include "aqua/maneuvers.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
 
 namespace {
 
@@ -229,6 +230,27 @@ TEST(ReferenceFile, MalformedFilesNameFileLineAndColumn) {
     }
   }
   EXPECT_THROW(aqua::load_reference(folder.path() / "missing.csv"), floquet::InputError);
+}
+
+TEST(ReferenceFile, LimitsOnLinesRowsAndTheKindOfFile) {
+  ScratchFolder folder;
+  const std::string padded = "0" + std::string(floquet::input_limits::line_chars - 5, ' ') + ",0.5";
+  EXPECT_NO_THROW(aqua::load_reference(folder.write("edge.csv", "t,u_d\n" + padded + "\n1,0.5\n")));
+  const auto reason = [](const std::filesystem::path& p) {
+    try {
+      aqua::load_reference(p);
+    } catch (const floquet::InputError& e) {
+      return std::to_string(e.line()) + ": " + e.reason();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(reason(folder.write("long.csv", "t,u_d\n" + padded + " \n1,0.5\n")),
+            "2: line length exceeds the limit of 4096 characters");
+  std::string rows = "t,u_d\n";
+  for (std::size_t k = 0; k <= floquet::input_limits::table_rows; ++k)
+    rows += std::to_string(k) + ",0\n";
+  EXPECT_EQ(reason(folder.write("rows.csv", rows)), "1000002: rows exceed the limit of 1000000");
+  EXPECT_EQ(reason("/dev/zero").find("0: not a regular file"), 0u) << reason("/dev/zero");
 }
 
 }  // namespace

@@ -104,11 +104,11 @@ int run_schedule(const LinearizeArguments& a) {
   };
   const unsigned threads =
       std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), speeds.size()));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back(worker);
-  for (std::thread& t : pool)
-    t.join();
+  {
+    std::vector<std::jthread> pool;  // joined on leaving the scope, also if a start throws
+    for (unsigned t = 0; t < threads; ++t)
+      pool.emplace_back(worker);
+  }
   for (std::size_t i = 0; i < speeds.size(); ++i)
     if (!failures[i].empty())
       throw floquet::NumericalError("U " + std::to_string(speeds[i]) + " m/s: " + failures[i]);

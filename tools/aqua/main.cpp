@@ -2,10 +2,15 @@
 // failure, 2 bad input or usage.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <new>
+
 #include "commands.hpp"
 #include "run_commands.hpp"
 
-int main(int argc, char** argv) {
+// The function try block catches what run_commands cannot: an allocation failure while the
+// commands are set up (a tiny `ulimit -v`). fputs does not allocate.
+int main(int argc, char** argv) try {
   CLI::App app{"aqua: simulation, thrust and reverse model of the Aqua six-paddle vehicle"};
   app.require_subcommand(1);
   using namespace aqua::cli;
@@ -19,4 +24,7 @@ int main(int argc, char** argv) {
                                      {"control", add_control_command(app)},
                                      {"compare-controllers", add_compare_controllers_command(app)}},
                                     "aqua");
+} catch (const std::bad_alloc&) {
+  std::fputs("aqua: numerical failure: out of memory\n", stderr);
+  return 1;
 }

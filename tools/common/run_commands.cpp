@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <new>
+#include <system_error>
 
 #include "floquet/errors.hpp"
 #include "floquet/linalg/errors.hpp"
@@ -45,6 +46,12 @@ int run_commands(CLI::App& app, int argc, char** argv,
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << program << ": numerical failure: out of memory\n";
+    return 1;
+  } catch (const std::system_error& e) {
+    // A thread that cannot be started (EAGAIN) is the address space or the process limit.
+    const bool resources = e.code() == std::errc::resource_unavailable_try_again;
+    std::cerr << program << (resources ? ": numerical failure: out of resources: " : ": failure: ")
+              << one_line(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << program << ": failure: " << one_line(e.what()) << "\n";

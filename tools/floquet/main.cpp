@@ -2,10 +2,15 @@
 // 2 bad input or usage.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <new>
+
 #include "commands.hpp"
 #include "run_commands.hpp"
 
-int main(int argc, char** argv) {
+// The function try block catches what run_commands cannot: an allocation failure while the
+// commands are set up (a tiny `ulimit -v`). fputs does not allocate.
+int main(int argc, char** argv) try {
   CLI::App app{"floquet: Floquet analysis and control of linear time-periodic systems"};
   app.require_subcommand(1);
   using namespace floquet::cli;
@@ -19,4 +24,7 @@ int main(int argc, char** argv) {
                        {"lyapunov", add_lyapunov_command(app)},
                        {"h2norm", add_h2norm_command(app)}},
                       "floquet");
+} catch (const std::bad_alloc&) {
+  std::fputs("floquet: numerical failure: out of memory\n", stderr);
+  return 1;
 }

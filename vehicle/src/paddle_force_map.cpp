@@ -107,18 +107,21 @@ PaddleForceMap::PaddleForceMap(const VehicleParameters& parameters,
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const unsigned count = options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware;
   std::vector<std::exception_ptr> failures(count);
-  std::vector<std::thread> workers;
-  for (unsigned w = 0; w < count; ++w)
-    workers.emplace_back([&, w] {
-      try {
-        for (std::size_t i = w; i < forces_.size(); i += count)
-          compute(i);
-      } catch (...) {
-        failures[w] = std::current_exception();
-      }
-    });
-  for (std::thread& t : workers)
-    t.join();
+  {
+    // jthreads join when the pool goes out of scope, also when starting one more thread throws
+    // (std::system_error when the address space is exhausted), which std::thread would turn into
+    // std::terminate.
+    std::vector<std::jthread> workers;
+    for (unsigned w = 0; w < count; ++w)
+      workers.emplace_back([&, w] {
+        try {
+          for (std::size_t i = w; i < forces_.size(); i += count)
+            compute(i);
+        } catch (...) {
+          failures[w] = std::current_exception();
+        }
+      });
+  }
   for (const std::exception_ptr& e : failures)
     if (e) std::rethrow_exception(e);
 }

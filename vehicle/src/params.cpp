@@ -283,7 +283,8 @@ VehicleParameters parse_parameters(const std::string& text, const std::string& s
 }
 
 VehicleParameters load_parameters(const std::filesystem::path& path) {
-  return parse_parameters(floquet::detail::read_input_file(path), path.string());
+  return parse_parameters(floquet::detail::read_input_file(path, "vehicle parameter file"),
+                          path.string());
 }
 
 }  // namespace aqua

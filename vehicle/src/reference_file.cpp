@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -14,6 +13,7 @@
 #include "aqua/vehicle_state.hpp"
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
 #include "reference_table.hpp"
 
 namespace aqua {
@@ -105,17 +105,21 @@ void parse_row(const std::string& text, int line, const std::vector<std::string>
 ReferenceCsv read_csv(const std::filesystem::path& path) {
   ReferenceCsv csv;
   csv.file = path.string();
-  std::ifstream in(path);
-  if (!in) throw floquet::InputError(csv.file, "", "cannot open the reference file");
+  std::istringstream in(floquet::input_limits::read_file(path, "reference file"));
   std::string text;
   std::vector<std::string> names;
   for (int line = 1; std::getline(in, text); ++line) {
+    floquet::input_limits::check_line(text, csv.file, line);
     text = trimmed(text);
     if (text.empty() || text[0] == '#') continue;
     if (names.empty()) {
       names = split_fields(text);
       csv.column = header_columns(names, csv.file, line);
     } else {
+      if (csv.rows.size() >= floquet::input_limits::table_rows)
+        throw floquet::InputError(
+            csv.file, "",
+            "rows exceed the limit of " + std::to_string(floquet::input_limits::table_rows), line);
       parse_row(text, line, names, csv);
     }
   }

@@ -5,15 +5,14 @@
 // and floquet/matrix_market.hpp, so it is only for code that also links floquet::periodic.
 #pragma once
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
 #include "floquet/matrix_market.hpp"
 
 namespace floquet::detail {
@@ -204,30 +204,31 @@ class YamlReader {
   std::filesystem::path base_;
 };
 
-// YAML (or JSON) text parsed into a node; syntax errors become InputError with the line.
+// YAML (or JSON) text parsed into a node; syntax errors become InputError with the line, and so
+// does nesting beyond input_limits::document_nesting (checked first, so that yaml-cpp's recursion
+// stays shallow) or beyond yaml-cpp's own depth guard (block nesting by indentation).
 inline YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  input_limits::check_document_nesting(text, source);
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(source, "",
+                     "nesting of lists and mappings exceeds yaml-cpp's limit (" +
+                         std::to_string(e.depth()) + " levels)",
+                     e.mark.line >= 0 ? e.mark.line + 1 : 0);
   } catch (const YAML::Exception& e) {
     throw InputError(source, "", "not valid YAML/JSON: " + e.msg,
                      e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
 }
 
-// The text of an input file; missing files, folders and binary data are InputErrors.
-inline std::string read_input_file(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(file, "", "no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(file, "", "is a folder, not a model file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  std::string text = content.str();
+// The text of an input file (`what` names its kind in messages): a regular file within
+// input_limits::file_bytes (input_limits::read_file); binary data is an InputError.
+inline std::string read_input_file(const std::filesystem::path& path,
+                                   const std::string& what = "model file") {
+  std::string text = input_limits::read_file(path, what);
   if (text.find('\0') != std::string::npos)
-    throw InputError(file, "", "binary data, not a YAML/JSON model file");
+    throw InputError(path.string(), "", "binary data, not a YAML/JSON " + what);
   return text;
 }
 

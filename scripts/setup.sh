@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
   libboost-dev libmuparser-dev python3-scipy python3-matplotlib
   libopenmpi-dev openmpi-bin
+  clang clang-format libclang-rt-14-dev
 )
 
 missing=()

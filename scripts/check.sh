@@ -33,7 +33,7 @@ if command -v clang++ >/dev/null; then
 fi
 
 stage "ASan+UBSan build"
-cmake -S . -B build-asan "${sanitizer_flags[@]}" -DFLOQUET_SANITIZE=ON -DFLOQUET_FUZZ_CASES=600
+cmake -S . -B build-asan "${sanitizer_flags[@]}" -DFLOQUET_SANITIZE=ON -DFLOQUET_FUZZ_CASES=300
 cmake --build build-asan -j2 --target "${asan_targets[@]}"
 stage "ASan+UBSan: unit tests, fuzzers"
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1

@@ -21,8 +21,14 @@ foreach(parser IN ITEMS model nonlinear matrix_market vehicle reference)
   else()
     target_link_libraries(${target} PRIVATE floquet::periodic floquet_warnings)
   endif()
+  # A reference is tabulated on a 1 ms grid after parsing: ~30 ms an input under ASan, so a
+  # quarter of the runs.
+  set(runs ${FLOQUET_LIBFUZZER_RUNS})
+  if(parser STREQUAL "reference")
+    math(EXPR runs "${runs} / 4")
+  endif()
   add_test(NAME LibFuzzer.${parser}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_libfuzzer.py $<TARGET_FILE:${target}>
-      --runs ${FLOQUET_LIBFUZZER_RUNS} --seeds ${seeds_${parser}})
+      --runs ${runs} --seeds ${seeds_${parser}})
   set_tests_properties(LibFuzzer.${parser} PROPERTIES LABELS "fuzz;slow" TIMEOUT 900)
 endforeach()

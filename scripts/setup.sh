@@ -10,6 +10,7 @@ packages=(
   libboost-dev libmuparser-dev python3-scipy python3-matplotlib
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
+  clang clang-format libclang-rt-14-dev
 )
 
 missing=()

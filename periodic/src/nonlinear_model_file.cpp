@@ -3,7 +3,9 @@
 #include <muParser.h>
 
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -22,6 +24,42 @@ struct Evaluator {
   std::vector<double> x, u;
   double t = 0.0;
   std::vector<mu::Parser> equations, nominal;
+};
+
+// The evaluators of one model, shared by every copy of its NonlinearSystem: an evaluation takes a
+// free one (compiling another when all are busy), so that copies used from several threads never
+// write the same variable storage (an Evaluator is not thread-safe: muParser reads x, u, t from
+// it).
+class EvaluatorPool {
+ public:
+  EvaluatorPool(std::unique_ptr<Evaluator> first, std::function<std::unique_ptr<Evaluator>()> make)
+      : make_(std::move(make)) {
+    free_.push_back(std::move(first));
+  }
+  template <class Use>
+  Eigen::VectorXd with_evaluator(Use use) {
+    std::unique_ptr<Evaluator> e = take();
+    Eigen::VectorXd result = use(*e);
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(e));
+    return result;
+  }
+
+ private:
+  std::unique_ptr<Evaluator> take() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        std::unique_ptr<Evaluator> e = std::move(free_.back());
+        free_.pop_back();
+        return e;
+      }
+    }
+    return make_();  // outside the lock: compiling takes a while
+  }
+  std::function<std::unique_ptr<Evaluator>()> make_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Evaluator>> free_;
 };
 
 bool valid_identifier(const std::string& name) {
@@ -43,8 +81,12 @@ class NonlinearReader : public detail::YamlReader {
     read_states(root, m, used);
     read_inputs(root, m, used);
     const std::vector<YAML::Node> equation_nodes = read_equations(root, m);
-    const std::shared_ptr<Evaluator> e = compile(m, equation_nodes, inputs_nodes(root));
-    bind_system(m, e);
+    std::unique_ptr<Evaluator> first = compile(m, equation_nodes, inputs_nodes(root));
+    // Further evaluators repeat the compilation, which succeeded once (no node is needed).
+    auto make = [m, equation_nodes, nodes = inputs_nodes(root), reader = *this] {
+      return reader.compile(m, equation_nodes, nodes);
+    };
+    bind_system(m, std::make_shared<EvaluatorPool>(std::move(first), std::move(make)));
     return m;
   }
 
@@ -172,10 +214,10 @@ class NonlinearReader : public detail::YamlReader {
 
   // Every expression compiled and evaluated once (the nominal inputs at t = 0, the equations at
   // the guess), so that unknown names and non-finite values are reported with their node.
-  std::shared_ptr<Evaluator> compile(const NonlinearModel& m,
+  std::unique_ptr<Evaluator> compile(const NonlinearModel& m,
                                      const std::vector<YAML::Node>& equation_nodes,
                                      const std::vector<YAML::Node>& input_nodes) const {
-    auto e = std::make_shared<Evaluator>();
+    auto e = std::make_unique<Evaluator>();
     e->x.assign(m.states.size(), 0.0);
     e->u.assign(m.inputs.size(), 0.0);
     e->equations.resize(m.states.size());
@@ -215,27 +257,31 @@ class NonlinearReader : public detail::YamlReader {
   }
 
   // The NonlinearSystem's callables evaluate the compiled expressions.
-  static void bind_system(NonlinearModel& m, const std::shared_ptr<Evaluator>& e) {
+  static void bind_system(NonlinearModel& m, const std::shared_ptr<EvaluatorPool>& pool) {
     NonlinearSystem& s = m.system;
     s.period = m.period;
     s.states = static_cast<Eigen::Index>(m.states.size());
     s.inputs = static_cast<Eigen::Index>(m.inputs.size());
-    s.rhs = [e](const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t) {
-      std::copy(x.data(), x.data() + x.size(), e->x.begin());
-      std::copy(u.data(), u.data() + u.size(), e->u.begin());
-      e->t = t;
-      Eigen::VectorXd dx(static_cast<Eigen::Index>(e->equations.size()));
-      for (std::size_t k = 0; k < e->equations.size(); ++k)
-        dx[static_cast<Eigen::Index>(k)] = e->equations[k].Eval();
-      return dx;
+    s.rhs = [pool](const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t) {
+      return pool->with_evaluator([&](Evaluator& e) {
+        std::copy(x.data(), x.data() + x.size(), e.x.begin());
+        std::copy(u.data(), u.data() + u.size(), e.u.begin());
+        e.t = t;
+        Eigen::VectorXd dx(static_cast<Eigen::Index>(e.equations.size()));
+        for (std::size_t k = 0; k < e.equations.size(); ++k)
+          dx[static_cast<Eigen::Index>(k)] = e.equations[k].Eval();
+        return dx;
+      });
     };
     if (!m.inputs.empty())
-      s.nominal_input = [e](double t) {
-        e->t = t;
-        Eigen::VectorXd u(static_cast<Eigen::Index>(e->nominal.size()));
-        for (std::size_t k = 0; k < e->nominal.size(); ++k)
-          u[static_cast<Eigen::Index>(k)] = e->nominal[k].Eval();
-        return u;
+      s.nominal_input = [pool](double t) {
+        return pool->with_evaluator([&](Evaluator& e) {
+          e.t = t;
+          Eigen::VectorXd u(static_cast<Eigen::Index>(e.nominal.size()));
+          for (std::size_t k = 0; k < e.nominal.size(); ++k)
+            u[static_cast<Eigen::Index>(k)] = e.nominal[k].Eval();
+          return u;
+        });
       };
   }
 };

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "floquet/errors.hpp"
 #include "test_support.hpp"
@@ -60,6 +62,40 @@ TEST(NonlinearModelFile, BadFilesNameTheExpressionOrField) {
       EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Copies of one loaded system used from four threads at once give exactly the values of a
+// sequential evaluation (the copies once shared one evaluator, whose x, u and t the threads
+// overwrote for each other).
+TEST(NonlinearModelFile, CopiesEvaluateCorrectlyFromSeveralThreads) {
+  const floquet::NonlinearModel model =
+      floquet::load_nonlinear_model(nonlinear_examples() / "forced-duffing.yaml");
+  constexpr int points = 2000;
+  auto state = [](int k) {
+    Eigen::VectorXd x(2);
+    x << std::sin(0.37 * k), std::cos(0.11 * k);
+    return x;
+  };
+  const Eigen::VectorXd no_input(0);
+  std::vector<Eigen::VectorXd> expected;
+  for (int k = 0; k < points; ++k)
+    expected.push_back(model.system.rhs(state(k), no_input, 0.01 * k));
+  std::vector<int> mismatches(4, 0);
+  {
+    std::vector<std::jthread> threads;
+    for (int w = 0; w < 4; ++w)
+      threads.emplace_back([&, w, system = model.system] {
+        for (int repeat = 0; repeat < 20; ++repeat)
+          for (int k = 0; k < points; ++k)
+            mismatches[w] += system.rhs(state(k), no_input, 0.01 * k) != expected[k];
+      });
+  }
+  for (int w = 0; w < 4; ++w)
+    EXPECT_EQ(mismatches[w], 0) << "thread " << w;
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ add_library(floquet_periodic
   src/parametric_model.cpp
   src/matrix_market.cpp
   src/atomic_file.cpp
+  src/staged_file_registry.cpp
   src/step_rules.cpp
   src/pim_rule.cpp
   src/fixed_size_rules.cpp

@@ -59,6 +59,7 @@ add_executable(test_periodic
   periodic/test_linearize.cpp
   periodic/test_nonlinear_model_file.cpp
   periodic/test_status.cpp
+  periodic/test_atomic_file.cpp
   periodic/test_spectrum.cpp
   periodic/test_chart.cpp
   periodic/test_periodic_riccati.cpp
@@ -75,15 +76,16 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning)
 
-add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp)
+add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp tools/test_cli_edges.cpp)
 target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
+  MAKE_SYNTHETIC_MODELS="$<TARGET_FILE:make_synthetic_models>"
   FLOQUET_CHECK_GAIN_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_gain_table.py"
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(test_cli floquet)
+add_dependencies(test_cli floquet make_synthetic_models)
 floquet_add_gtests(test_cli cli)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
   Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest

@@ -6,15 +6,39 @@
 //     examples/models/ are its output)
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "floquet/errors.hpp"
 #include "floquet/linalg/eigen.hpp"
 #include "floquet/model_file.hpp"
 #include "synthetic_lyapunov_models.hpp"
 
+namespace {
+
+constexpr const char* usage =
+    "usage: make_synthetic_models OUT_FOLDER\n"
+    "  writes synthetic-12-state.yaml and synthetic-12-state-rotating.yaml into OUT_FOLDER\n"
+    "  (an existing folder) and prints their exact exponents eig(A_lti)\n"
+    "  --help     print this and exit\n"
+    "  --version  print the version and exit\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: make_synthetic_models OUT_FOLDER\n";
+  const std::string first = argc > 1 ? argv[1] : "";
+  // Options first: "--help" is never taken for a folder.
+  if (argc == 2 && (first == "--help" || first == "-h")) {
+    std::cout << usage;
+    return 0;
+  }
+  if (argc == 2 && first == "--version") {
+    std::cout << "make_synthetic_models " << FLOQUET_VERSION << "\n";
+    return 0;
+  }
+  if (argc != 2 || first.rfind("-", 0) == 0) {
+    std::cerr << "make_synthetic_models: error: "
+              << (argc != 2 ? "give one OUT_FOLDER" : "unknown option " + first) << "\n"
+              << usage;
     return 2;
   }
   const std::filesystem::path folder = argv[1];

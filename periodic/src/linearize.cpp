@@ -35,7 +35,7 @@ Eigen::VectorXd evaluate(const NonlinearSystem& s, const Eigen::VectorXd& x,
                          std::to_string(s.states) + " states");
   if (!dx.allFinite())
     throw NumericalError(std::string(stage) +
-                         ": f(x, u, t) is not finite at t = " + std::to_string(t));
+                         ": f(x, u, t) is not finite at t = " + floquet::format_number(t, 6));
   return dx;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/linalg/expm.hpp"
 #include "floquet/step_rules.hpp"
 #include "kernel_boundary.hpp"
@@ -100,8 +101,8 @@ double exponential_of(const Matrix& omega, double t0, double t1, Matrix& transit
                       linalg::BasicExpmWorkspace<Matrix>& w) {
   const double norm = omega.size() == 0 ? 0.0 : omega.cwiseAbs().colwise().sum().maxCoeff();
   if (!std::isfinite(norm))
-    throw NumericalError("the Magnus exponent of the step [" + std::to_string(t0) + ", " +
-                         std::to_string(t1) +
+    throw NumericalError("the Magnus exponent of the step [" + floquet::format_number(t0, 6) +
+                         ", " + floquet::format_number(t1, 6) +
                          "] s is not finite (A(t) too large for double precision?)");
   translate_kernel_errors([&] { linalg::expm_into(omega, transition, w); });
   return norm;

@@ -1,4 +1,5 @@
 #include "floquet/monodromy.hpp"
+#include "floquet/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,9 +83,9 @@ void run_tasks(int tasks, int threads, const std::function<void(int, StepWorkspa
 
 void check_finite(const Eigen::MatrixXd& H, int k, const std::vector<double>& grid) {
   if (!H.allFinite())
-    throw NumericalError("step " + std::to_string(k + 1) + " on [" + std::to_string(grid[k]) +
-                         ", " + std::to_string(grid[k + 1]) +
-                         "] s gave a non-finite transition matrix");
+    throw NumericalError(
+        "step " + std::to_string(k + 1) + " on [" + floquet::format_number(grid[k], 6) + ", " +
+        floquet::format_number(grid[k + 1], 6) + "] s gave a non-finite transition matrix");
 }
 
 // Multiplies consecutive factors into groups while the sum of their log norms stays within the

@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/linalg/expm.hpp"
 #include "kernel_boundary.hpp"
 #include "step_rule_implementations.hpp"
@@ -83,7 +84,7 @@ class PimStepper final : public Stepper {
     for (const PimCoefficients& c : table_)
       if (std::abs(c.h - h) <= 1e-12 * h) return c;
     if (!may_create)
-      throw NumericalError("pim: step size " + std::to_string(h) + " was not prepared");
+      throw NumericalError("pim: step size " + floquet::format_number(h, 6) + " was not prepared");
     table_.push_back(compute(h));
     return table_.back();
   }

@@ -388,3 +388,73 @@ TEST(AquaCli, ControlAndComparePlotsArePngFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+int folder_entries(const std::filesystem::path& folder) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder))
+    ++n;
+  return n;
+}
+
+TEST(AquaCli, SigtermStopsALongSimulationWithOneLineAndNoOutput) {
+  TemporaryFolder folder;
+  const std::string out = (folder.path() / "run.csv").string();
+  const CliRun r = run_cli(
+      "timeout", {"--preserve-status", "-s", "TERM", "0.3", AQUA_CLI, "simulate", "--amplitude-deg",
+                  "40", "--period", "1", "--duration", "8000", "--out", out});
+  EXPECT_EQ(r.exit_code, 143) << r.err;
+  EXPECT_EQ(r.err, "aqua: error: interrupted by SIGTERM\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(folder_entries(folder.path()), 0);
+}
+
+TEST(AquaCli, AFullDiskFailsWithOneLine) {
+  const CliRun r = aqua_cli({"simulate", "--amplitude-deg", "40", "--period", "1", "--duration",
+                             "1", "--out", "/dev/full"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.err, "aqua: error: /dev/full: write failed: No space left on device\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(AquaCli, VersionDefaultsAndReadableNumbers) {
+  const CliRun version = aqua_cli({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("aqua ", 0), 0u) << version.out;
+  const CliRun help = aqua_cli({"simulate", "--help"});
+  EXPECT_NE(help.out.find("=30"), std::string::npos) << help.out;  // --duration
+  EXPECT_EQ(help.out.find("=nan"), std::string::npos) << help.out;
+  const CliRun negative =
+      aqua_cli({"simulate", "--amplitude-deg", "40", "--period", "1", "--duration", "-1"});
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_EQ(negative.err, "aqua: error: duration: must be > 0 (s), got -1\n");
+  const CliRun word =
+      aqua_cli({"simulate", "--amplitude-deg", "40", "--period", "1", "--duration", "abc"});
+  EXPECT_EQ(word.exit_code, 2);
+  EXPECT_NE(word.err.find("aqua: error: --duration: 'abc' is not a number"), std::string::npos)
+      << word.err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(AquaCli, SimulateWritesAUnitsAndGaitSidecarBesideTheCsv) {
+  TemporaryFolder folder;
+  const std::filesystem::path csv = folder.path() / "run.csv";
+  const CliRun r = aqua_cli({"simulate", "--amplitude-deg", "40", "--period", "0.5", "--duration",
+                             "1", "--out", csv.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(csv).rfind("t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r,", 0), 0u);  // names unchanged
+  const std::string json = slurp(folder.path() / "run.json");
+  EXPECT_NE(json.find("\"name\": \"t\",\n      \"unit\": \"s\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\": \"Mz\",\n      \"unit\": \"N m\""), std::string::npos);
+  // The commanded gait: A = 40 deg = 0.6981317007977318 rad, P = 0.5 s for every paddle.
+  EXPECT_NE(json.find("\"amplitude_rad\": 0.69813170079773"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"period_s\": 0.5"), std::string::npos);
+  const CliRun help = aqua_cli({"simulate", "--help"});
+  EXPECT_NE(help.out.find("psi (rad)"), std::string::npos) << help.out;
+}
+
+}  // namespace

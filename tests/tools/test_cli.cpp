@@ -86,9 +86,19 @@ TEST(Cli, StiffExampleWithDefaults) {
 TEST(Cli, StepCapWarnsOnStderr) {
   const CliRun r = floquet_cli({"exponents", (examples_dir() / "colaneri-stiff.yaml").string(),
                                 "--tol", "1e-15", "--max-steps", "128"});
-  EXPECT_EQ(r.exit_code, 0);
+  // Not converged: the table is printed, the run fails (exit 1) with one line saying how to
+  // accept it; --allow-unconverged accepts it.
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("warning: step cap reached"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("floquet: error: the exponents did not converge"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.out.find("NOT CONVERGED"), std::string::npos);
+  const CliRun allowed =
+      floquet_cli({"exponents", (examples_dir() / "colaneri-stiff.yaml").string(), "--tol", "1e-15",
+                   "--max-steps", "128", "--allow-unconverged"});
+  EXPECT_EQ(allowed.exit_code, 0);
+  EXPECT_EQ(allowed.out, r.out);
+  EXPECT_EQ(allowed.err.find("error:"), std::string::npos) << allowed.err;
 }
 
 TEST(Cli, EveryBadModelExitsTwoWithOneLineNamingFileAndKey) {
@@ -140,7 +150,8 @@ TEST(Cli, EveryMethodRunsFromTheCommandLine) {
   const std::string model = (examples_dir() / "damped-mathieu.yaml").string();
   for (const char* method : {"pim", "pim-richardson", "midpoint", "magnus4", "magnus6", "npass"}) {
     const CliRun r =
-        floquet_cli({"exponents", model, "--method", method, "--steps", "64", "--json"});
+        floquet_cli({"exponents", model, "--method", method, "--steps", "64", "--json",
+                     "--allow-unconverged"});  // 64 steps miss the default --tol for most rules
     EXPECT_EQ(r.exit_code, 0) << method << ": " << r.err;
     EXPECT_NE(r.out.find(std::string("\"method\": \"") + method + "\""), std::string::npos)
         << r.out;
@@ -236,8 +247,15 @@ TEST(Cli, PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest) {
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 
   const std::string sixty_four = (folder.path() / "64.csv").string();
-  const CliRun fixed =
+  // The 64-phase table misses its tolerance: refused (exit 1, no file) unless accepted.
+  const CliRun refused =
       floquet_cli({"place", model, "--exponents", "-1,-2", "--out", sixty_four, "--phases", "64"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_NE(refused.err.find("floquet: error: the placement did not converge"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(sixty_four));
+  const CliRun fixed = floquet_cli({"place", model, "--exponents", "-1,-2", "--out", sixty_four,
+                                    "--phases", "64", "--allow-unconverged"});
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   EXPECT_NE(fixed.err.find("64-phase gain table misses"), std::string::npos) << fixed.err;
   const CliRun missed = run_cli("/usr/bin/python3", {FLOQUET_CHECK_GAIN_TABLE, model, sixty_four});

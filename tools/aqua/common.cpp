@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
 
@@ -45,11 +46,9 @@ std::vector<double> parse_list(const std::vector<std::string>& items, const std:
       const std::size_t comma = item.find(',', start);
       const std::string token =
           item.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(token.c_str(), &end);
-      if (token.empty() || end != token.c_str() + token.size() || errno != 0 || !std::isfinite(v))
-        throw floquet::InputError("", option, "expected finite numbers, got '" + token + "'");
+      double v = 0.0;
+      std::string why;
+      if (!floquet::cli::read_number(token, v, why)) throw floquet::InputError("", option, why);
       values.push_back(v);
       if (comma == std::string::npos) break;
       start = comma + 1;

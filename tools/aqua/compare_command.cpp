@@ -18,6 +18,7 @@
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
 #include "json_writer.hpp"
+#include "output_files.hpp"
 #include "plot.hpp"
 #include "thesis_settling_times.hpp"
 
@@ -132,6 +133,7 @@ void write_outputs(const CompareArguments& a, const Maneuver& maneuver,
     throw floquet::InputError(a.out_dir, "--out-dir", "cannot create the folder");
   std::vector<std::unique_ptr<ScratchFile>> scratch;
   std::vector<std::string> arguments;
+  std::vector<floquet::cli::OutputFile> outputs;
   std::string labels;
   for (const ControllerRun& r : runs) {
     if (!r.result) continue;
@@ -142,10 +144,11 @@ void write_outputs(const CompareArguments& a, const Maneuver& maneuver,
     } else {
       csv = (std::filesystem::path(a.out_dir) / (r.controller + ".csv")).string();
     }
-    floquet::write_file_atomically(csv, closed_loop_csv(*r.result));
+    outputs.push_back({csv, closed_loop_csv(*r.result), "--out-dir"});
     arguments.push_back(csv);
     labels += (labels.empty() ? "" : ",") + r.controller;
   }
+  floquet::cli::write_outputs(outputs);  // every run's CSV, or none of them
   if (a.plot.empty() || arguments.empty()) return;
   arguments.insert(arguments.end(), {a.plot, "--tracked", tracked_column(maneuver.tracked),
                                      "--labels", labels, "--title", maneuver.name});

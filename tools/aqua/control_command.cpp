@@ -13,6 +13,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
 #include "json_writer.hpp"
+#include "output_files.hpp"
 #include "plot.hpp"
 
 namespace aqua::cli {
@@ -75,7 +76,7 @@ void write_outputs(const ControlArguments& a, const Maneuver& maneuver, const Cl
   std::unique_ptr<ScratchFile> scratch;
   if (a.out.empty()) scratch = std::make_unique<ScratchFile>(".csv");
   const std::string csv = a.out.empty() ? scratch->path().string() : a.out;
-  floquet::write_file_atomically(csv, closed_loop_csv(r));
+  floquet::cli::write_outputs({{csv, closed_loop_csv(r), "--out"}});
   if (!a.plot.empty())
     floquet::cli::run_plot_script(
         "plot_control.py", {csv, a.plot, "--tracked", tracked_column(maneuver.tracked), "--labels",

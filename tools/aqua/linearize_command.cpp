@@ -13,9 +13,11 @@
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
 #include "linear_report.hpp"
+#include "output_files.hpp"
 #include "vehicle_linear_model.hpp"
 
 namespace aqua::cli {
@@ -67,11 +69,10 @@ void print_summary(const VehicleLinearization& r, const std::string& file) {
 
 int run_single(const LinearizeArguments& a) {
   const VehicleLinearization r = linearize_vehicle(a.linear, a.linear.speed, "");
-  if (a.report.empty())
-    floquet::save_model(r.model, a.out);
-  else
-    floquet::cli::write_files_atomically(a.out, floquet::format_model(r.model), a.report,
-                                         linear_report_json(r, a.linear.method));
+  std::vector<floquet::cli::OutputFile> outputs{{a.out, floquet::format_model(r.model), "--out"}};
+  if (!a.report.empty())
+    outputs.push_back({a.report, linear_report_json(r, a.linear.method), "--report"});
+  floquet::cli::write_outputs(outputs);
   print_summary(r, a.out);
   return 0;
 }
@@ -111,7 +112,8 @@ int run_schedule(const LinearizeArguments& a) {
     t.join();
   for (std::size_t i = 0; i < speeds.size(); ++i)
     if (!failures[i].empty())
-      throw floquet::NumericalError("U " + std::to_string(speeds[i]) + " m/s: " + failures[i]);
+      throw floquet::NumericalError("U " + floquet::format_number(speeds[i], 6) +
+                                    " m/s: " + failures[i]);
   write_schedule(a.out, speeds, results);
   for (std::size_t i = 0; i < speeds.size(); ++i)
     print_summary(results[i],

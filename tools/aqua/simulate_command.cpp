@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -11,7 +12,10 @@
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "json_writer.hpp"
+#include "output_files.hpp"
+#include "trajectory_sidecar.hpp"
 
 namespace aqua::cli {
 namespace {
@@ -126,7 +130,7 @@ SimulationResult simulate_force_command(const SimulateArguments& a,
   };
   description = std::string("force command through the reverse model (") +
                 (map ? "forward-model thrust map" : "thesis law 2.29") + "), updated every " +
-                std::to_string(schedule.interval) + " s";
+                floquet::format_number(schedule.interval, 6) + " s";
   return simulate(parameters, schedule, initial, options);
 }
 
@@ -212,7 +216,15 @@ int run(const SimulateArguments& a, const CLI::App& command) {
   } else {
     result = simulate_force_command(a, parameters, initial, options, description);
   }
-  if (!a.out.empty()) floquet::write_file_atomically(a.out, trajectory_csv(result));
+  if (!a.out.empty()) {
+    std::vector<floquet::cli::OutputFile> outputs{{a.out, trajectory_csv(result), "--out"}};
+    if (a.out != "-")
+      outputs.push_back(
+          {trajectory_sidecar_path(a.out).string(),
+           trajectory_sidecar_json(result, std::filesystem::path(a.out).filename().string()),
+           "--out (sidecar)"});
+    floquet::cli::write_outputs(outputs);
+  }
   if (a.json)
     print_json(a, parameters, result);
   else
@@ -261,7 +273,9 @@ Action add_simulate_command(CLI::App& app) {
   command->add_option("--rtol", a.relative_tolerance, "integrator relative tolerance")
       ->capture_default_str();
   command->add_option("--out", a.out,
-                      "trajectory CSV (t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r, paddle angles, forces)");
+                      "trajectory CSV, columns " + trajectory_columns_help() +
+                          "; beside it RUN.json: the columns' units and the commanded gait; "
+                          "'-' = standard output (no sidecar)");
   command->add_flag("--json", a.json, "machine-readable summary on standard output");
   return [arguments, command] { return run(*arguments, *command); };
 }

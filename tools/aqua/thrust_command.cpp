@@ -7,6 +7,7 @@
 #include "aqua/thrust_law.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "json_writer.hpp"
 
 namespace aqua::cli {
@@ -26,13 +27,13 @@ int run(const ThrustArguments& a) {
   const PaddleLimits& l = parameters.limits;
   const double amplitude = a.amplitude_deg * degrees;
   if (!std::isfinite(amplitude) || amplitude <= 0.0 || amplitude > l.amplitude_max)
-    throw InputError(
-        "", "--amplitude-deg",
-        "must be in (0, " + std::to_string(l.amplitude_max / degrees) + "] degrees (full sweep)");
+    throw InputError("", "--amplitude-deg",
+                     "must be in (0, " + floquet::format_number(l.amplitude_max / degrees, 6) +
+                         "] degrees (full sweep)");
   if (!std::isfinite(a.period) || a.period < l.period_min || a.period > l.period_max)
     throw InputError("", "--period",
-                     "must be within [" + std::to_string(l.period_min) + ", " +
-                         std::to_string(l.period_max) + "] s");
+                     "must be within [" + floquet::format_number(l.period_min, 6) + ", " +
+                         floquet::format_number(l.period_max, 6) + "] s");
   if (!std::isfinite(a.speed) || std::abs(a.speed) > 5.0)
     throw InputError("", "--speed", "must be finite and within +-5 m/s");
   SinglePaddleOptions options;
@@ -68,11 +69,11 @@ int run(const ThrustArguments& a) {
     std::cout << w.str() << "\n";
     return 0;
   }
-  std::printf(
-      "single paddle, A = %.4g deg, P = %.4g s, %s (%s model, %s motor)\n", a.amplitude_deg,
-      a.period,
-      a.speed == 0.0 ? "stagnant water" : ("towed at " + std::to_string(a.speed) + " m/s").c_str(),
-      a.model.paddle_model.c_str(), a.model.motor == "pd" ? "PD-loop" : "ideal");
+  std::printf("single paddle, A = %.4g deg, P = %.4g s, %s (%s model, %s motor)\n", a.amplitude_deg,
+              a.period,
+              a.speed == 0.0 ? "stagnant water"
+                             : ("towed at " + floquet::format_number(a.speed, 6) + " m/s").c_str(),
+              a.model.paddle_model.c_str(), a.model.motor == "pd" ? "PD-loop" : "ideal");
   std::printf("mean thrust: %.6f N   (eq. %s: %.6f N)\n", t.mean_thrust,
               a.speed == 0.0 ? "2.22" : "2.29 corrected", law);
   std::printf("instantaneous thrust: %.6f .. %.6f N over a period\n", t.min_thrust, t.max_thrust);

@@ -1,4 +1,5 @@
 #include "vehicle_linear_model.hpp"
+#include "output_files.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -75,11 +76,13 @@ void write_schedule(const std::filesystem::path& folder, const std::vector<doubl
   std::filesystem::create_directories(folder, error);
   if (error || !std::filesystem::is_directory(folder))
     throw floquet::InputError(folder.string(), "--out", "cannot create the folder");
+  std::vector<floquet::cli::OutputFile> files;
   std::ostringstream index;
   index << "speed,file,amplitude,surge_force,mean_speed,A_fit_residual,aliasing_change\n";
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     const VehicleLinearization& r = results[i];
-    floquet::save_model(r.model, folder / schedule_file_name(speeds[i]));
+    files.push_back({(folder / schedule_file_name(speeds[i])).string(),
+                     floquet::format_model(r.model), "--out"});
     index << floquet::format_number(speeds[i], 10) << "," << schedule_file_name(speeds[i]) << ","
           << floquet::format_number(r.swim.amplitude, 10) << ","
           << floquet::format_number(r.swim.surge_force, 10) << ","
@@ -87,7 +90,8 @@ void write_schedule(const std::filesystem::path& folder, const std::vector<doubl
           << floquet::format_number(r.linearization.A_fit_residual) << ","
           << floquet::format_number(r.linearization.aliasing_change) << "\n";
   }
-  floquet::write_file_atomically(folder / "index.csv", index.str());
+  files.push_back({(folder / "index.csv").string(), index.str(), "--out"});
+  floquet::cli::write_outputs(files);  // every file of the schedule, or none of them
 }
 
 }  // namespace aqua::cli

@@ -1,4 +1,5 @@
 #include "gain_table_files.hpp"
+#include "output_files.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -98,8 +99,9 @@ std::filesystem::path write_gain_table_files(const std::filesystem::path& csv, c
   std::filesystem::path json = csv;
   json.replace_extension(".json");
   if (json == csv) json += ".json";
-  write_files_atomically(csv.string(), gain_table_csv(model, result), json.string(),
-                         gain_table_sidecar_json(model, request, result));
+  write_outputs(
+      {{csv.string(), gain_table_csv(model, result), "--out"},
+       {json.string(), gain_table_sidecar_json(model, request, result), "--out (sidecar)"}});
   return json;
 }
 

@@ -1,9 +1,5 @@
 #include "json_values.hpp"
 
-#include <filesystem>
-
-#include "floquet/atomic_file.hpp"
-
 namespace floquet::cli {
 
 void write_matrix(JsonWriter& w, const Eigen::MatrixXd& M) {
@@ -43,17 +39,6 @@ void write_string_list(JsonWriter& w, const std::vector<std::string>& values) {
   for (const std::string& value : values)
     w.value(value);
   w.end_array();
-}
-
-void write_files_atomically(const std::string& first_path, const std::string& first,
-                            const std::string& second_path, const std::string& second) {
-  write_file_atomically(first_path, first);
-  try {
-    write_file_atomically(second_path, second);
-  } catch (...) {
-    std::filesystem::remove(first_path);
-    throw;
-  }
 }
 
 }  // namespace floquet::cli

@@ -22,9 +22,4 @@ void write_harmonic_terms(JsonWriter& w, const PeriodicMatrix& series);
 // ["...", ...]
 void write_string_list(JsonWriter& w, const std::vector<std::string>& values);
 
-// Writes `first` and then `second` (each through a temporary file and a rename); if the second
-// cannot be written the first is removed again, so that a failure leaves neither.
-void write_files_atomically(const std::string& first_path, const std::string& first,
-                            const std::string& second_path, const std::string& second);
-
 }  // namespace floquet::cli

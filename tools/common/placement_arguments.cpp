@@ -5,9 +5,21 @@
 #include <regex>
 #include <sstream>
 
+#include "cli_conventions.hpp"
 #include "floquet/errors.hpp"
 
 namespace floquet::cli {
+namespace {
+
+// One number of an --exponents entry (already matched by the pattern, so only the range can fail).
+double exponent_part(const std::string& text) {
+  double value = 0.0;
+  std::string why;
+  if (!read_number(text, value, why)) throw InputError("", "--exponents", why);
+  return value;
+}
+
+}  // namespace
 
 // "-1, -2, -0.5+0.3i, -0.5-0.3i" → complex numbers; "3i" and "-2.5" are accepted.
 std::vector<std::complex<double>> parse_exponents(const std::string& list) {
@@ -22,12 +34,12 @@ std::vector<std::complex<double>> parse_exponents(const std::string& list) {
     std::smatch m;
     if (std::regex_match(token, m, pure_imaginary)) {
       const std::string b = m[1].str();
-      values.emplace_back(0.0, b.empty() || b == "+" ? 1.0 : (b == "-" ? -1.0 : std::stod(b)));
+      values.emplace_back(0.0, b.empty() || b == "+" ? 1.0 : (b == "-" ? -1.0 : exponent_part(b)));
     } else if (std::regex_match(token, m, number) && (m[1].matched || m[2].matched)) {
-      const double re = m[1].matched ? std::stod(m[1].str()) : 0.0;
+      const double re = m[1].matched ? exponent_part(m[1].str()) : 0.0;
       double im = 0.0;
       if (m[2].matched)
-        im = (m[2].str() == "-" ? -1.0 : 1.0) * (m[3].matched ? std::stod(m[3].str()) : 1.0);
+        im = (m[2].str() == "-" ? -1.0 : 1.0) * (m[3].matched ? exponent_part(m[3].str()) : 1.0);
       values.emplace_back(re, im);
     } else {
       throw InputError("", "--exponents",

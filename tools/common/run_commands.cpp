@@ -1,10 +1,15 @@
 #include "run_commands.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <new>
 
+#include "cli_conventions.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/linalg/errors.hpp"
+#include "interrupt_cleanup.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -15,11 +20,31 @@ std::string one_line(std::string s) {
   return s;
 }
 
+// The report on standard output is checked too: `floquet exponents M > /dev/full` must not
+// succeed silently.
+int checked_standard_output(int code, const std::string& program) {
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout) return code;
+  std::cerr << program << ": error: cannot write to standard output: " << std::strerror(errno)
+            << "\n";
+  return code == 0 ? 1 : code;
+}
+
+int run_action(CLI::App& app, const std::vector<std::pair<std::string, Action>>& commands,
+               const std::string& program) {
+  for (const auto& [name, action] : commands)
+    if (app.got_subcommand(name)) return checked_standard_output(action(), program);
+  std::cerr << program << ": error: no command given (try --help)\n";
+  return 2;
+}
+
 }  // namespace
 
 int run_commands(CLI::App& app, int argc, char** argv,
                  const std::vector<std::pair<std::string, Action>>& commands,
                  const std::string& program) {
+  install_interrupt_cleanup(program.c_str());
+  apply_cli_conventions(app, program);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,25 +54,22 @@ int run_commands(CLI::App& app, int argc, char** argv,
     return 2;
   }
   try {
-    for (const auto& [name, action] : commands)
-      if (app.got_subcommand(name)) return action();
-    std::cerr << program << ": error: no command given (try --help)\n";
-    return 2;
+    return run_action(app, commands, program);
   } catch (const InputError& e) {
     std::cerr << program << ": error: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const NumericalError& e) {
-    std::cerr << program << ": numerical failure: " << one_line(e.what()) << "\n";
+    std::cerr << program << ": error: numerical failure: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const linalg::LinalgError& e) {
     // The periodic layer translates kernel errors; this is the last line of defence.
-    std::cerr << program << ": numerical failure: " << one_line(e.what()) << "\n";
+    std::cerr << program << ": error: numerical failure: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << program << ": numerical failure: out of memory\n";
+    std::cerr << program << ": error: out of memory\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << program << ": failure: " << one_line(e.what()) << "\n";
+    std::cerr << program << ": error: internal failure: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

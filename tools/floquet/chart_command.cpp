@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "distributed_chart.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/chart.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/parametric_model.hpp"
+#include "output_files.hpp"
 #include "plot.hpp"
 #include "progress_bar.hpp"
 
@@ -30,15 +32,9 @@ struct ChartArguments {
 };
 
 double parse_number(const std::string& text, const std::string& spec) {
-  std::size_t used = 0;
   double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(value))
-    throw InputError("", "--vary", "'" + text + "' in '" + spec + "' is not a finite number");
+  std::string why;
+  if (!read_number(text, value, why)) throw InputError("", "--vary", why + " (in '" + spec + "')");
   return value;
 }
 
@@ -99,7 +95,7 @@ int run(const ChartArguments& a) {
   } else {
     chart = compute_chart(model_at, axes, options);
   }
-  write_file_atomically(a.out, chart_csv(chart));
+  write_outputs({{a.out, chart_csv(chart), "--out"}});
   if (!a.plot.empty()) run_plot_script("plot_chart.py", {a.out, a.plot});
   std::cout << "chart of " << a.model << ": " << chart.brief_report() << "; written to " << a.out
             << (a.plot.empty() ? "" : " and " + a.plot) << "\n";

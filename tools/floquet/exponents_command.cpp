@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
@@ -18,6 +19,7 @@
 #include "json_values.hpp"
 #include "model_settings.hpp"
 #include "plot.hpp"
+#include "unconverged.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -27,10 +29,12 @@ struct ExponentsArguments {
   std::vector<std::string> settings;  // --set NAME=VALUE
   int steps = 0;
   double tolerance = 1e-10;
+  double marginal_tolerance = ExponentOptions{}.marginal_tolerance;
   int max_steps = 1 << 16;
   std::string method = "magnus6";
   bool json = false;
   std::string plot;  // --plot MULT.png, empty when not asked for
+  bool allow_unconverged = false;
 };
 
 std::string complex_text(std::complex<double> z, int digits) {
@@ -162,16 +166,22 @@ Action add_exponents_command(CLI::App& app) {
   sub->add_option("MODEL", args->model, "model file (floquet-model/1, YAML or JSON)")->required();
   sub->add_option("--steps", args->steps,
                   "steps over one period; 0 = automatic until the error estimate meets --tol")
-      ->check(CLI::NonNegativeNumber);
+      ->check(floquet::cli::non_negative_number);
   sub->add_option("--tol", args->tolerance, "relative tolerance of the exponents")
-      ->check(CLI::PositiveNumber);
+      ->check(floquet::cli::positive_number);
+  sub->add_option("--marginal-tol", args->marginal_tolerance,
+                  "half-width of the marginal band: an exponent whose real part is within "
+                  "max(this x scale, 10 x its absolute error estimate) of zero is 'marginal' "
+                  "(scale: the largest |exponent|, at least 1/P)")
+      ->check(floquet::cli::non_negative_number);
   sub->add_option("--max-steps", args->max_steps, "cap of the automatic step count")
-      ->check(CLI::PositiveNumber);
+      ->check(floquet::cli::positive_number);
   sub->add_option("--method", args->method,
                   "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
                   "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
   add_set_option(*sub, args->settings);
+  add_allow_unconverged_flag(*sub, args->allow_unconverged);
   sub->add_option("--plot", args->plot,
                   "also draw the multipliers against the unit circle into this PNG file "
                   "(tools/plot/plot_multipliers.py, needs python3-matplotlib)");
@@ -184,6 +194,7 @@ Action add_exponents_command(CLI::App& app) {
     options.stepping.steps = args->steps;
     options.tolerance = args->tolerance;
     options.max_steps = args->max_steps;
+    options.marginal_tolerance = args->marginal_tolerance;
     const ExponentResult result = poincare_exponents(model.A, options);
     const std::string json = exponents_json(model, result, options.tolerance);
     if (!args->plot.empty()) {
@@ -198,7 +209,7 @@ Action add_exponents_command(CLI::App& app) {
     }
     for (const std::string& warning : result.warnings)
       std::cerr << "floquet: warning: " << warning << "\n";
-    return 0;
+    return unconverged_exit_code(result, args->allow_unconverged, "floquet", "the exponents");
   };
 }
 

@@ -3,12 +3,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/floquet_factors.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
 #include "model_settings.hpp"
+#include "output_files.hpp"
+#include "unconverged.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -22,6 +25,7 @@ struct FactorsArguments {
   int steps = 0;
   double tolerance = 1e-12;
   std::string method = "magnus6";
+  bool allow_unconverged = false;
 };
 
 std::string factors_json(const Model& model, const FloquetFactors& f) {
@@ -85,15 +89,16 @@ Action add_factors_command(CLI::App& app) {
   sub->add_option("MODEL", args->model, "model file (floquet-model/1, YAML or JSON)")->required();
   sub->add_option("--out", args->out, "output JSON file (written whole or not at all)")->required();
   sub->add_option("--grid", args->grid, "points of the F(t_k) grid over one period")
-      ->check(CLI::PositiveNumber);
+      ->check(floquet::cli::positive_number);
   sub->add_option("--harmonics", args->harmonics, "highest order of the F^-1(t) harmonic fit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(floquet::cli::non_negative_number);
   sub->add_option("--steps", args->steps, "steps over one period; 0 = automatic from --tol")
-      ->check(CLI::NonNegativeNumber);
+      ->check(floquet::cli::non_negative_number);
   sub->add_option("--tol", args->tolerance, "relative tolerance of the automatic step count")
-      ->check(CLI::PositiveNumber);
+      ->check(floquet::cli::positive_number);
   sub->add_option("--method", args->method, "step rule (as for 'floquet exponents')");
   add_set_option(*sub, args->settings);
+  add_allow_unconverged_flag(*sub, args->allow_unconverged);
   return [args]() {
     const Model model = load_model_with_settings(args->model, args->settings);
     FloquetFactorOptions options;
@@ -103,14 +108,17 @@ Action add_factors_command(CLI::App& app) {
     options.steps = args->steps;
     options.tolerance = args->tolerance;
     const FloquetFactors factors = compute_floquet_factors(model.A, options);
-    write_file_atomically(args->out, factors_json(model, factors));
+    // Factors that miss their tolerance are not written unless --allow-unconverged accepts them.
+    const bool accepted = factors.converged() || args->allow_unconverged;
+    if (accepted) write_outputs({{args->out, factors_json(model, factors), "--out"}});
     std::cout << "factors of " << (model.name.empty() ? args->model : model.name)
               << ": periodicity " << to_string(factors.periodicity()) << ", " << factors.steps()
-              << " steps, F^-1 fit residual " << factors.inverse_fit_residual() << ", written to "
-              << args->out << "\n";
+              << " steps, F^-1 fit residual " << factors.inverse_fit_residual()
+              << (accepted ? ", written to " + args->out : std::string(", not written")) << "\n";
     for (const std::string& warning : factors.warnings)
       std::cerr << "floquet: warning: " << warning << "\n";
-    return 0;
+    return unconverged_exit_code(factors, args->allow_unconverged, "floquet",
+                                 "the Floquet factors");
   };
 }
 

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
@@ -10,6 +11,7 @@
 #include "floquet/model_file.hpp"
 #include "floquet/nonlinear_model_file.hpp"
 #include "json_values.hpp"
+#include "output_files.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -61,9 +63,9 @@ Action add_linearize_command(CLI::App& app) {
       ->required();
   sub->add_option("--out", args->out, "output model file (floquet-model/1)")->required();
   sub->add_option("--phases", args->phases, "Jacobians at N phases over one period")
-      ->check(CLI::PositiveNumber);
+      ->check(floquet::cli::positive_number);
   sub->add_option("--harmonics", args->harmonics, "highest harmonic order kept in A(t) and B(t)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(floquet::cli::non_negative_number);
   // The Jacobian method is --jacobian (--method means the step rule in every other command).
   // It was `--method central|thesis` before; neither the old option nor the value `thesis` is
   // accepted any more (docs/nonlinear-model-format.md).
@@ -75,6 +77,7 @@ Action add_linearize_command(CLI::App& app) {
   sub->add_option("--report", args->report,
                   "JSON report: steady state, A mean and RMS, fit residuals, aliasing");
   return [args]() {
+    require_distinct_outputs({{"--out", args->out}, {"--report", args->report}});
     const NonlinearModel nonlinear = load_nonlinear_model(args->model);
     LinearizationOptions options;
     options.phases = args->phases;
@@ -97,11 +100,10 @@ Action add_linearize_command(CLI::App& app) {
     model.inputs = nonlinear.inputs;
     model.A = r.A;
     if (!nonlinear.inputs.empty()) model.B = r.B;
-    if (args->report.empty())
-      save_model(model, args->out);
-    else
-      write_files_atomically(args->out, format_model(model), args->report,
-                             report_json(nonlinear, r, *args));
+    std::vector<OutputFile> outputs{{args->out, format_model(model), "--out"}};
+    if (!args->report.empty())
+      outputs.push_back({args->report, report_json(nonlinear, r, *args), "--report"});
+    write_outputs(outputs);
     std::cout << "linearized " << (nonlinear.name.empty() ? args->model : nonlinear.name)
               << ": steady-state residual " << r.steady_state.residual << " after "
               << r.steady_state.newton_iterations << " Newton iterations, A fit residual "

@@ -17,6 +17,7 @@
 #include "gain_table_files.hpp"
 #include "json_values.hpp"
 #include "model_settings.hpp"
+#include "output_files.hpp"
 #include "placement_arguments.hpp"
 #include "riccati_problem.hpp"
 
@@ -160,8 +161,9 @@ Action add_lqr_command(CLI::App& app) {
     std::filesystem::path json = args->out;
     json.replace_extension(".json");
     if (json == args->out) json += ".json";
-    write_files_atomically(args->out, gain_table_csv(model, table.times, table.gains),
-                           json.string(), lqr_sidecar_json(model, setup, lqr, table, warnings));
+    write_outputs(
+        {{args->out, gain_table_csv(model, table.times, table.gains), "--out"},
+         {json.string(), lqr_sidecar_json(model, setup, lqr, table, warnings), "--out (sidecar)"}});
     print_summary(lqr, table, args->out, json.string());
     for (const std::string& warning : warnings)
       std::cerr << "floquet: warning: " << warning << "\n";

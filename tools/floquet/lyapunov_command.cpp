@@ -13,6 +13,7 @@
 #include "floquet/step_rules.hpp"
 #include "json_values.hpp"
 #include "model_settings.hpp"
+#include "output_files.hpp"
 #include "riccati_problem.hpp"
 
 namespace floquet::cli {
@@ -125,7 +126,7 @@ Action add_lyapunov_command(CLI::App& app) {
     const Weight weight = lyapunov_weight(model, args->model, form);
     const PeriodicLyapunovResult r = periodic_lyapunov(model.A, weight.Q, form, options);
     require_usable(r, "periodic Lyapunov");
-    write_file_atomically(args->out, lyapunov_json(model, weight, options, r));
+    write_outputs({{args->out, lyapunov_json(model, weight, options, r), "--out"}});
     std::cout << "periodic Lyapunov (" << to_string(form) << ", Q = " << weight.source
               << "): " << r.brief_report() << "; written to " << args->out << "\n";
     for (const std::string& warning : r.warnings)

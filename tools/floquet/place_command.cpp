@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_conventions.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/model_file.hpp"
@@ -14,6 +15,7 @@
 #include "gain_table_files.hpp"
 #include "model_settings.hpp"
 #include "placement_arguments.hpp"
+#include "unconverged.hpp"
 
 namespace floquet::cli {
 namespace {
@@ -27,6 +29,7 @@ struct PlaceArguments {
   std::string phases = "auto";
   int grid = 0;  // --grid N, the older spelling of --phases N
   int harmonics = 8;
+  bool allow_unconverged = false;
 };
 
 }  // namespace
@@ -54,11 +57,12 @@ Action add_place_command(CLI::App& app) {
                       "4096 whose trigonometric interpolant meets the exponents to 1e-6 "
                       "relative) or a count N");
   sub->add_option("--grid", args->grid, "phase points of the gain table (same as --phases N)")
-      ->check(CLI::PositiveNumber)
+      ->check(floquet::cli::positive_number)
       ->excludes(phases);
   sub->add_option("--harmonics", args->harmonics, "highest order of the K_x(t) harmonic fit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(floquet::cli::non_negative_number);
   add_set_option(*sub, args->settings);
+  add_allow_unconverged_flag(*sub, args->allow_unconverged);
   return [args]() {
     const Model model = load_model_with_settings(args->model, args->settings);
     if (!model.B)
@@ -71,21 +75,25 @@ Action add_place_command(CLI::App& app) {
     options.harmonics = args->harmonics;
     const PlacementResult result = place_exponents(model.A, *model.B, request, options);
 
+    // A table that misses its tolerance is not written unless --allow-unconverged accepts it.
+    const bool accepted = result.converged() || args->allow_unconverged;
     const std::filesystem::path csv = args->out;
-    const std::filesystem::path json = write_gain_table_files(csv, model, request, result);
+    std::filesystem::path json;
+    if (accepted) json = write_gain_table_files(csv, model, request, result);
     std::printf("placed %zu exponents on modes", request.exponents.size());
     for (int k : result.controlled_modes)
       std::printf(" %d", k);
     std::printf("; closed-loop check: largest deviation %.2e 1/s; G_c conditioning %.3g\n",
                 result.largest_deviation, result.conditioning);
-    std::printf(
-        "gain table: %s (%zu phases, %s; rebuilt by trigonometric interpolation: relative "
-        "deviation %.2e), sidecar: %s\n",
-        csv.c_str(), result.gains.size(), result.automatic_grid ? "automatic" : "given",
-        result.table_check.largest_relative_deviation, json.c_str());
+    if (accepted)
+      std::printf(
+          "gain table: %s (%zu phases, %s; rebuilt by trigonometric interpolation: relative "
+          "deviation %.2e), sidecar: %s\n",
+          csv.c_str(), result.gains.size(), result.automatic_grid ? "automatic" : "given",
+          result.table_check.largest_relative_deviation, json.c_str());
     for (const std::string& warning : result.warnings)
       std::cerr << "floquet: warning: " << warning << "\n";
-    return 0;
+    return unconverged_exit_code(result, args->allow_unconverged, "floquet", "the placement");
   };
 }
 

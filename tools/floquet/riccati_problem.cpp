@@ -1,4 +1,5 @@
 #include "riccati_problem.hpp"
+#include "cli_conventions.hpp"
 
 #include "floquet/errors.hpp"
 #include "floquet/step_rules.hpp"
@@ -31,7 +32,7 @@ RiccatiSetup riccati_setup(const Model& model, const std::string& file, int step
 
 void add_stepping_options(CLI::App& command, int& steps, std::string& method) {
   command.add_option("--steps", steps, "steps over one period (uniform grid)")
-      ->check(CLI::PositiveNumber)
+      ->check(floquet::cli::positive_number)
       ->capture_default_str();
   command.add_option("--method", method, "step rule (as for 'floquet exponents')")
       ->capture_default_str();

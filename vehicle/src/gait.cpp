@@ -1,4 +1,5 @@
 #include "aqua/gait.hpp"
+#include "floquet/format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -45,9 +46,9 @@ void check_gait(const VehicleParameters& parameters, const Gait& gait) {
           "must be within [0, " + degrees(l.amplitude_max) + "], got " + degrees(c.amplitude));
     if (!std::isfinite(c.period) || c.period < l.period_min || c.period > l.period_max)
       throw floquet::InputError("", who + " period",
-                                "must be within [" + std::to_string(l.period_min) + ", " +
-                                    std::to_string(l.period_max) + "] s, got " +
-                                    std::to_string(c.period) + " s");
+                                "must be within [" + floquet::format_number(l.period_min, 6) +
+                                    ", " + floquet::format_number(l.period_max, 6) + "] s, got " +
+                                    floquet::format_number(c.period, 6) + " s");
     if (!std::isfinite(c.offset) || std::abs(c.offset) > 2.0 * floquet::pi)
       throw floquet::InputError("", who + " offset",
                                 "must be finite and within +-360 deg, got " + degrees(c.offset));

@@ -14,6 +14,7 @@
 #include "aqua/vehicle_state.hpp"
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "reference_table.hpp"
 
 namespace aqua {
@@ -173,7 +174,7 @@ Maneuver load_reference(const std::filesystem::path& path) {
   Maneuver m;
   m.name = path.filename().string();
   m.description = "reference from " + path.string() + " (" + std::to_string(csv->rows.size()) +
-                  " rows, " + std::to_string(csv->t.back()) + " s)";
+                  " rows, " + floquet::format_number(csv->t.back(), 6) + " s)";
   m.duration = csv->t.back();
   try {
     m.reference = detail::tabulate_reference(csv_definition(csv));

@@ -332,7 +332,7 @@ SimulationResult run(const VehicleParameters& parameters, const Gait* fixed,
 bool SimulationOptions::is_valid(std::string* why) const {
   return floquet::OptionsCheck(why)
       .require(std::isfinite(duration) && duration > 0.0, "duration",
-               "must be > 0 (s), got " + std::to_string(duration))
+               "must be > 0 (s), got " + floquet::format_number(duration, 6))
       .require(!(duration > 1e6), "duration", "must be at most 1e6 s")
       .require(std::isfinite(output_interval) && output_interval > 0.0, "output interval",
                "must be > 0 (s)")

@@ -106,7 +106,7 @@ SinglePaddleThrust single_paddle_steady_state(const VehicleParameters& parameter
       if (iteration > 40 || fb == fa)
         throw floquet::NumericalError(
             "single paddle: periodic steady state not found (|θ(P) − θ(0)| = " +
-            std::to_string(std::abs(fb)) + " rad)");
+            floquet::format_number(std::abs(fb), 6) + " rad)");
       const double c = b - fb * (b - a) / (fb - fa);
       a = b, fa = fb;
       b = c, fb = one_period(b, false) - b;

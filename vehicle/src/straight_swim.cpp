@@ -1,4 +1,5 @@
 #include "aqua/straight_swim.hpp"
+#include "floquet/format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -63,8 +64,8 @@ Gait surge_gait(const VehicleParameters& weighted, const ThrustMap& map, double 
     if (r.paddles[i].status == PaddleMotionStatus::fallback)
       throw floquet::InputError("", "speed",
                                 "the paddles cannot produce the surge force " +
-                                    std::to_string(force) + " N at P0 (paddle " + paddle_names[i] +
-                                    ": " + r.paddles[i].reason + ")");
+                                    floquet::format_number(force, 6) + " N at P0 (paddle " +
+                                    paddle_names[i] + ": " + r.paddles[i].reason + ")");
   Gait gait = r.gait(weighted);
   for (PaddleCommand& c : gait)
     c.period = weighted.gait.P0;
@@ -173,12 +174,12 @@ class Trimmer {
     }
     if (options_.progress)
       o.progress = [this, amplitude](const std::string& line) {
-        options_.progress("trim A " + std::to_string(amplitude) + " rad: " + line);
+        options_.progress("trim A " + floquet::format_number(amplitude, 6) + " rad: " + line);
       };
     point.steady = floquet::periodic_steady_state(point.system, guess, o);
     point.mean_speed = mean_surge_speed(point);
     if (options_.progress)
-      options_.progress("trim: A " + std::to_string(amplitude) + " rad gives mean u " +
+      options_.progress("trim: A " + floquet::format_number(amplitude, 6) + " rad gives mean u " +
                         std::to_string(point.mean_speed) + " m/s");
     return point;
   }

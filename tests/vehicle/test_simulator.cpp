@@ -197,3 +197,63 @@ TEST(AquaSimulator, BadRequestsAreInputErrors) {
 }
 
 }  // namespace
+
+// Command updates are counted, not accumulated: every one of 30 000 updates of a 3000 s run at a
+// 0.1 s interval happens, at exactly k · 0.1 s (t += 0.1 drifts by more than 1e-9 past about
+// 2300 s, and updates were once skipped from there on).
+TEST(AquaSimulator, LongRunsMakeEveryCommandUpdateAtItsInstant) {
+  const aqua::VehicleParameters p;
+  aqua::SimulationOptions o;
+  o.duration = 3000.0;
+  o.output_interval = 10.0;
+  aqua::ForceSchedule schedule;
+  schedule.interval = 0.1;
+  std::vector<double> times;
+  schedule.force = [&](double t, const aqua::VehicleState&) {
+    times.push_back(t);
+    return aqua::Vector6::Zero().eval();
+  };
+  aqua::simulate(p, schedule, {}, o);
+  ASSERT_EQ(times.size(), 30000u);
+  for (std::size_t k = 0; k < times.size(); ++k)
+    ASSERT_EQ(times[k], static_cast<double>(k) * 0.1) << "update " << k;
+}
+
+// mean_force is the mean over the summary grid (64 evenly spaced samples per period over whole
+// periods), whatever the output spacing: a run with outputs every 0.37 s (not a divisor of the
+// 0.5 s period) gives the mean that a run with outputs on that very grid computes by hand. It was
+// once the mean of the output samples in the window, which sample the force's oscillation
+// unevenly.
+TEST(AquaSimulator, MeanForceIsTakenOnTheSummaryGrid) {
+  const aqua::VehicleParameters p;
+  const aqua::Gait gait = aqua::symmetric_gait(p, 40.0 * pi / 180.0, 0.5, all(pi / 2));
+  aqua::SimulationOptions o;
+  o.duration = 4.0;
+  o.output_interval = 0.37;
+  const aqua::SimulationResult coarse = aqua::simulate(p, gait, {}, o);
+  o.output_interval = 0.5 / 64;
+  const aqua::SimulationResult fine = aqua::simulate(p, gait, {}, o);
+  aqua::Vector6 by_hand = aqua::Vector6::Zero();
+  int n = 0;
+  for (const aqua::TrajectorySample& s : fine.samples)
+    if (s.t >= fine.summary.window_start - 1e-9 && s.t < fine.summary.window_end - 1e-9)
+      by_hand += s.force, ++n;
+  ASSERT_EQ(n, fine.summary.periods * 64);
+  by_hand /= n;
+  EXPECT_LT((coarse.summary.mean_force - by_hand).norm(), 1e-6 * (1.0 + by_hand.norm()))
+      << coarse.summary.mean_force.transpose() << " vs " << by_hand.transpose();
+}
+
+TEST(AquaSimulator, ProgressIsReportedAtEveryOutputSampleUpToTheDuration) {
+  const aqua::VehicleParameters p;
+  aqua::SimulationOptions o;
+  o.duration = 1.0;
+  o.output_interval = 0.25;
+  std::vector<double> reported;
+  o.progress = [&](double t, double duration) {
+    EXPECT_EQ(duration, 1.0);
+    reported.push_back(t);
+  };
+  aqua::simulate(p, aqua::symmetric_gait(p, 0.5, 0.5, all(pi / 2)), {}, o);
+  EXPECT_EQ(reported, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
+}

@@ -81,23 +81,38 @@ std::vector<Event> observation_events(double T, double output_interval,
   return merged;
 }
 
-// Breakpoints of the integration: current window edges and command updates.
-std::vector<double> integration_breaks(double T, const Current& current, double update_interval) {
-  std::vector<double> breaks{0.0, T};
+// A breakpoint of the integration: a current window edge (update < 0) or command update number
+// `update` at t = update · interval, counted as an integer so that no update is ever lost to
+// accumulated rounding (t += interval drifts by 1e-9 after some thousand seconds).
+struct Break {
+  double t = 0.0;
+  long long update = -1;
+};
+
+std::vector<Break> integration_breaks(double T, const Current& current, double update_interval) {
+  std::vector<Break> breaks{{0.0, -1}, {T, -1}};
   if (current.speed != 0.0) {
-    if (current.start > 0.0 && current.start < T) breaks.push_back(current.start);
-    if (current.end > 0.0 && current.end < T) breaks.push_back(current.end);
+    if (current.start > 0.0 && current.start < T) breaks.push_back({current.start, -1});
+    if (current.end > 0.0 && current.end < T) breaks.push_back({current.end, -1});
   }
   if (update_interval > 0.0)
-    for (long k = 1; k * update_interval < T - 1e-12; ++k)
-      breaks.push_back(k * update_interval);
-  std::sort(breaks.begin(), breaks.end());
-  // A current edge on an update instant is one break (else the commands would be updated twice,
-  // once on each side of a rounding-sized segment).
-  breaks.erase(
-      std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }),
-      breaks.end());
-  return breaks;
+    for (long long k = 1; static_cast<double>(k) * update_interval < T - 1e-12; ++k)
+      breaks.push_back({static_cast<double>(k) * update_interval, k});
+  // Updates first among equal times, so that a current edge on an update instant merges into the
+  // update (else the commands would be updated twice, once on each side of a rounding-sized
+  // segment).
+  std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) {
+    return a.t != b.t ? a.t < b.t : a.update > b.update;
+  });
+  std::vector<Break> merged;
+  for (const Break& b : breaks) {
+    if (!merged.empty() && b.t - merged.back().t < 1e-9) {
+      if (merged.back().update < 0 && b.update >= 0) merged.back() = b;
+      continue;
+    }
+    merged.push_back(b);
+  }
+  return merged;
 }
 
 // Means, amplitudes and drift over the window from the summary samples (or, for a run shorter
@@ -171,12 +186,12 @@ class SimulationRun {
     const double interval = schedule_ != nullptr ? schedule_->interval
                             : ideal_ != nullptr  ? ideal_->interval
                                                  : 0.0;
-    const std::vector<double> breaks =
+    const std::vector<Break> breaks =
         integration_breaks(options_.duration, options_.current, interval);
     if (!events_.empty() && events_[0].t <= 0.0) observe(events_[next_event_++], x_);
     for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-      if (b > 0) update_commands(breaks[b]);
-      integrate_segment(breaks[b], breaks[b + 1]);
+      if (b > 0 && breaks[b].update > 0) update_commands(breaks[b].t);
+      integrate_segment(breaks[b].t, breaks[b + 1].t);
     }
     result_.evaluations = evaluations_;
     summarize(summary_states_, summary_forces_, options_.summary_samples_per_period, result_);
@@ -195,9 +210,10 @@ class SimulationRun {
       output_rows = std::max(output_rows, e.output + 1);
     result_.samples.resize(output_rows);
     summary_states_.resize(summary_count);
-    // The force at the summary samples costs a model evaluation each (~15 % of a run), so it is
-    // taken only where the mean force is the product: towing-tank and ideal-force runs.
-    if (options_.hold_velocity || ideal_ != nullptr) summary_forces_.resize(summary_count);
+    // The mean force is taken on the summary grid (whole periods, evenly spaced), like every other
+    // steady-state mean: the output samples need not cover whole periods evenly. It costs a model
+    // evaluation per summary sample.
+    summary_forces_.resize(summary_count);
   }
 
   void observe(const Event& e, const VehicleState& state) {
@@ -222,6 +238,7 @@ class SimulationRun {
       s.t = e.t;
       s.x = state;
       s.force = force;
+      if (options_.progress) options_.progress(e.t, options_.duration);
     }
     if (e.summary >= 0) summary_states_[e.summary] = state;
     if (summary_force) summary_forces_[e.summary] = force;
@@ -242,17 +259,14 @@ class SimulationRun {
     if (options_.hold_velocity) nu(dxdt).setZero();
   }
 
-  // At a command update: the schedule's new gait, its phases continued from the old gait (or, in
-  // ideal-force mode, the next held force).
+  // At command update k (t0 = k · interval): the schedule's new gait, its phases continued from
+  // the old gait (or, in ideal-force mode, the next held force).
   void update_commands(double t0) {
     if (ideal_ != nullptr && ideal_->interval > 0.0) {
-      const double k = std::round(t0 / ideal_->interval);
-      if (std::abs(k * ideal_->interval - t0) < 1e-9) held_force_ = ideal_->force(t0, x_);
+      held_force_ = ideal_->force(t0, x_);
       return;
     }
     if (schedule_ == nullptr) return;
-    const double k = std::round(t0 / schedule_->interval);
-    if (std::abs(k * schedule_->interval - t0) >= 1e-9) return;
     Gait next = schedule_->update(t0, x_);
     for (int i = 0; i < paddle_count; ++i) {
       const PaddleCommand& old = commands_.gait[i];

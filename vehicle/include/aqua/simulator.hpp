@@ -32,6 +32,9 @@ struct SimulationOptions {
   // paddles work at a fixed steady speed; the summary's mean_force is then the period-mean force
   // the paddles produce at that speed.
   bool hold_velocity = false;
+  // Called after each trajectory sample with its time and the duration (for a progress display);
+  // empty: silent.
+  std::function<void(double t, double duration)> progress;
 
   bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };

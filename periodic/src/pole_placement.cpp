@@ -79,20 +79,44 @@ void validate_request(const PeriodicMatrix& A, const PeriodicMatrix& B,
             " inputs: modal placement moves exactly as many exponents as there are inputs");
 }
 
-// The controlled modes: the request's, or the least stable ones that fit the input count. Checks
-// that they exist, are distinct, span m states and share one periodicity (returned as `sign`).
+// The automatic choice: the least stable modes that fit the input count. A mode that does not fit
+// (a complex pair for one input left) is skipped, and then less unstable modes are moved while it
+// stays as it is: that is worth a warning naming both.
+std::vector<int> automatic_modes(const std::vector<ModalBlock>& blocks, Eigen::Index m,
+                                 std::vector<std::string>& warnings) {
+  std::vector<int> chosen;
+  Eigen::Index size = 0;
+  int first_skipped = -1;
+  for (std::size_t k = 0; k < blocks.size() && size < m; ++k) {
+    if (size + blocks[k].size <= m) {
+      chosen.push_back(static_cast<int>(k));
+      size += blocks[k].size;
+    } else if (first_skipped < 0) {
+      first_skipped = static_cast<int>(k);
+    }
+  }
+  if (first_skipped >= 0 && !chosen.empty() && chosen.back() > first_skipped) {
+    const ModalBlock& skipped = blocks[first_skipped];
+    const ModalBlock& moved = blocks[chosen.back()];
+    warnings.push_back("the least stable mode " + std::to_string(first_skipped) + " (exponent " +
+                       format_complex(skipped.exponent, 4) +
+                       ", a complex pair) needs 2 inputs and is left as it "
+                       "is; with " +
+                       std::to_string(m) + " input(s) mode " + std::to_string(chosen.back()) +
+                       " (exponent " + format_complex(moved.exponent, 4) +
+                       ") was placed instead; give the modes explicitly, or use 'floquet lqr'");
+  }
+  return chosen;
+}
+
+// The controlled modes: the request's, or the automatic choice. Checks that they exist, are
+// distinct, span m states and share one periodicity (returned as `sign`).
 std::vector<int> controlled_modes(const FloquetFactors& factors, const PlacementRequest& request,
-                                  Eigen::Index m, double& sign) {
+                                  Eigen::Index m, double& sign,
+                                  std::vector<std::string>& warnings) {
   const std::vector<ModalBlock>& blocks = factors.blocks();
   std::vector<int> chosen = request.modes;
-  if (chosen.empty()) {
-    Eigen::Index size = 0;
-    for (std::size_t k = 0; k < blocks.size() && size < m; ++k)
-      if (size + blocks[k].size <= m) {
-        chosen.push_back(static_cast<int>(k));
-        size += blocks[k].size;
-      }
-  }
+  if (chosen.empty()) chosen = automatic_modes(blocks, m, warnings);
   Eigen::Index controlled_size = 0;
   std::vector<bool> taken(blocks.size(), false);
   for (int index : chosen) {
@@ -295,17 +319,21 @@ PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B
 
   auto factors =
       std::make_shared<const FloquetFactors>(compute_floquet_factors(A, options.factors));
-  if (!factors->is_modal())
-    throw NumericalError(
-        "the monodromy is nearly defective, so no modal (block-diagonal) J exists: " +
-        factors->warnings.front());
+  if (!factors->is_modal()) {
+    // The factors' warning starts with the diagnosis ("monodromy nearly defective (eigenvector
+    // condition …)"); its remainder is about the fallback J, which placement cannot use.
+    const std::string& w = factors->warnings.front();
+    throw NumericalError(w.substr(0, w.find(':')) +
+                         ": no modal (block-diagonal) J exists, so modal placement cannot be "
+                         "used; use LQR instead (periodic_lqr, 'floquet lqr')");
+  }
 
   PlacementResult result;
   result.J = factors->J();
   result.J_controlled = J_wanted;
   result.warnings = factors->warnings;
   double sign = 1.0;
-  result.controlled_modes = controlled_modes(*factors, request, B.cols(), sign);
+  result.controlled_modes = controlled_modes(*factors, request, B.cols(), sign, result.warnings);
 
   const ModalGain gain(factors, B, result.controlled_modes, J_wanted);
   check_conditioning(gain, P, factors->steps(), options.min_conditioning, result);

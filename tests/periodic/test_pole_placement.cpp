@@ -240,3 +240,31 @@ TEST(PolePlacement, SmoothGainNeedsOnlyTheFirstTable) {
 }
 
 }  // namespace
+
+namespace {
+
+// One input, the least stable mode a complex pair (0.1 ± i, unstable): it cannot be placed with
+// one input, so the automatic choice moves the stable real mode (−2) and says so, naming both.
+TEST(PolePlacement, OneInputAndAComplexLeastStablePairWarnsWhatWasChosen) {
+  using namespace floquet;
+  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(3, 3), B0(3, 1);
+  A0 << 0.1, 1.0, 0.0, -1.0, 0.1, 0.0, 0.0, 0.0, -2.0;
+  B0 << 1.0, 1.0, 1.0;
+  const auto A = PeriodicMatrix::constant(1.0, A0), B = PeriodicMatrix::constant(1.0, B0);
+  PlacementRequest request;
+  request.exponents = {-3.0};
+  const PlacementResult r = place_exponents(A, B, request);
+  ASSERT_EQ(r.controlled_modes, std::vector<int>{1});
+  ASSERT_FALSE(r.warnings.empty());
+  const std::string& w = r.warnings.front();
+  EXPECT_NE(w.find("the least stable mode 0 (exponent 0.1+1i, a complex pair)"), std::string::npos)
+      << w;
+  EXPECT_NE(w.find("mode 1 (exponent -2) was placed instead"), std::string::npos) << w;
+  EXPECT_NE(w.find("floquet lqr"), std::string::npos) << w;
+  // Asked for explicitly, the same placement carries no such warning.
+  request.modes = {1};
+  for (const std::string& other : place_exponents(A, B, request).warnings)
+    EXPECT_EQ(other.find("least stable"), std::string::npos) << other;
+}
+
+}  // namespace

@@ -458,3 +458,16 @@ TEST(AquaCli, SimulateWritesAUnitsAndGaitSidecarBesideTheCsv) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(AquaCli, DurationAndStepCapsSayWhatTheCapIs) {
+  const CliRun r = aqua_cli(
+      {"simulate", "--amplitude-deg", "40", "--period", "1", "--duration", "1e9", "--out", "-"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "aqua: error: --duration: 1e+09 s is above the cap of 100000 s; split the run\n");
+  EXPECT_EQ(r.out, "");
+}
+
+}  // namespace

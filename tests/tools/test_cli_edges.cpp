@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -218,6 +219,87 @@ TEST(CliEdges, TheMarginalBandIsAnOption) {
   const CliRun wide = floquet_cli({"exponents", damped, "--marginal-tol", "1"});
   ASSERT_EQ(wide.exit_code, 0) << wide.err;
   EXPECT_NE(wide.out.find("stability: marginal"), std::string::npos) << wide.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliEdges, PlaceOnADoubleIntegratorGivesOneReasonAndAHint) {
+  TemporaryFolder folder;
+  const fs::path model = folder.path() / "double-integrator.yaml";
+  std::ofstream(model) << "format: floquet-model/1\nname: double-integrator\nperiod: 1\n"
+                          "A: {constant: [[0, 1], [0, 0]]}\nB: [[0], [1]]\n";
+  const CliRun r = floquet_cli({"place", model.string(), "--exponents", "-1", "--out",
+                                (folder.path() / "gains.csv").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  expect_one_error_line(r, "monodromy nearly defective (eigenvector condition");
+  EXPECT_NE(r.err.find("use LQR instead (periodic_lqr, 'floquet lqr')"), std::string::npos);
+  // The diagnosis once came twice in the line.
+  EXPECT_EQ(r.err.find("defective"), r.err.rfind("defective")) << r.err;
+  EXPECT_FALSE(fs::exists(folder.path() / "gains.csv"));
+}
+
+}  // namespace
+
+namespace {
+
+std::string van_der_pol() {
+  return (examples_dir().parent_path() / "nonlinear" / "forced-van-der-pol.yaml").string();
+}
+
+// The first exponent's real part of `floquet exponents MODEL --json`.
+double first_exponent(const std::string& model) {
+  const CliRun r = floquet_cli({"exponents", model, "--json"});
+  const auto at = r.out.find("\"exponents\": [");
+  if (r.exit_code != 0 || at == std::string::npos) return std::nan("");
+  const auto open = r.out.find('[', r.out.find('[', at) + 1);
+  return std::stod(r.out.substr(open + 1));
+}
+
+// The forced van der Pol case of issue 16: 24 phases and 4 harmonics fit A(t) with a residual of
+// about 0.2 and an exponent off by 3e-4; the default run now raises both until the residual meets
+// --fit-tol and agrees with an explicit 256-phase, 100-harmonic run.
+TEST(CliEdges, LinearizeRaisesPhasesAndHarmonicsUntilTheFitMeetsTheTolerance) {
+  TemporaryFolder folder;
+  const std::string automatic = (folder.path() / "auto.yaml").string();
+  const std::string report = (folder.path() / "auto.json").string();
+  const CliRun r =
+      floquet_cli({"linearize", van_der_pol(), "--out", automatic, "--report", report});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("doubling phases and harmonics"), std::string::npos) << r.err;
+  const std::string json = slurp(report);
+  EXPECT_EQ(json.find("\"phases\": 24,"), std::string::npos) << json;  // raised
+  const auto residual_at = json.find("\"A_fit_residual\": ");
+  ASSERT_NE(residual_at, std::string::npos);
+  EXPECT_LE(std::stod(json.substr(residual_at + 18)), 1e-3);
+
+  const std::string reference = (folder.path() / "reference.yaml").string();
+  const CliRun fine = floquet_cli(
+      {"linearize", van_der_pol(), "--out", reference, "--phases", "256", "--harmonics", "100"});
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  const double exponent = first_exponent(automatic), exact = first_exponent(reference);
+  EXPECT_NEAR(exponent, exact, 1e-5);
+
+  // Capped below what the fit needs: one line, exit 1, no file.
+  const std::string capped = (folder.path() / "capped.yaml").string();
+  const CliRun fail =
+      floquet_cli({"linearize", van_der_pol(), "--out", capped, "--max-phases", "24"});
+  EXPECT_EQ(fail.exit_code, 1);
+  EXPECT_NE(fail.err.find("floquet: error: numerical failure: linearize: the fit residual"),
+            std::string::npos)
+      << fail.err;
+  EXPECT_FALSE(fs::exists(capped));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliEdges, AFixedStepCountHasACap) {
+  const CliRun r = floquet_cli({"exponents", mathieu(), "--steps", "100000000"});
+  EXPECT_EQ(r.exit_code, 2);
+  expect_one_error_line(r, "--steps: 100000000 is out of range: must be from 0 to 4194304");
 }
 
 }  // namespace

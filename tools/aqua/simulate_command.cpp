@@ -15,6 +15,7 @@
 #include "floquet/format.hpp"
 #include "json_writer.hpp"
 #include "output_files.hpp"
+#include "progress_bar.hpp"
 #include "trajectory_sidecar.hpp"
 
 namespace aqua::cli {
@@ -39,6 +40,8 @@ struct SimulateArguments {
   bool json = false;
 };
 
+constexpr double max_duration = 1e5;  // (s)
+
 void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v, int n) {
   w.key(key).inline_array(v, static_cast<std::size_t>(n));
 }
@@ -46,6 +49,12 @@ void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v,
 SimulationOptions simulation_options(const SimulateArguments& a) {
   using floquet::InputError;
   SimulationOptions options;
+  // Issue 16 measured 24 s of computing for 8000 s simulated: the cap keeps a typo (an extra zero)
+  // from running for hours.
+  if (a.duration > max_duration)
+    throw InputError("", "--duration",
+                     floquet::format_number(a.duration, 6) + " s is above the cap of " +
+                         floquet::format_number(max_duration, 6) + " s; split the run");
   options.duration = a.duration;
   options.output_interval = a.output_interval;
   options.paddle = paddle_options(a.model);
@@ -200,7 +209,12 @@ int run(const SimulateArguments& a, const CLI::App& command) {
     throw InputError("", a.ideal_force ? "--ideal-force" : "--thesis-law", "needs --force");
   if (a.ideal_force && a.thesis_law)
     throw InputError("", "--ideal-force/--thesis-law", "give at most one");
-  const SimulationOptions options = simulation_options(a);
+  SimulationOptions options = simulation_options(a);
+  // Past 2 s of computing, the simulated time on a terminal (a pipe or file stays clean).
+  floquet::cli::ProgressBar progress("aqua simulate", "s simulated", 2.0, true);
+  options.progress = [&progress](double t, double duration) {
+    progress.update(static_cast<std::size_t>(t), static_cast<std::size_t>(std::ceil(duration)));
+  };
   InitialConditions initial;
   if (!std::isfinite(a.initial_speed)) throw InputError("", "--initial-speed", "must be finite");
   initial.nu[state_index::u - state_index::nu] = a.initial_speed;

@@ -7,8 +7,13 @@
 
 namespace floquet::cli {
 
-ProgressBar::ProgressBar(std::string what, std::string unit)
-    : what_(std::move(what)), unit_(std::move(unit)), terminal_(isatty(STDERR_FILENO) != 0) {}
+ProgressBar::ProgressBar(std::string what, std::string unit, double quiet_seconds,
+                         bool terminal_only)
+    : what_(std::move(what)),
+      unit_(std::move(unit)),
+      quiet_seconds_(quiet_seconds),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      terminal_only_(terminal_only) {}
 
 ProgressBar::~ProgressBar() {
   if (drawn_ && terminal_) std::fputc('\n', stderr);
@@ -16,7 +21,7 @@ ProgressBar::~ProgressBar() {
 
 void ProgressBar::update(std::size_t done, std::size_t total) {
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  if (elapsed < 1.0 || total == 0) return;
+  if (elapsed < quiet_seconds_ || total == 0 || (terminal_only_ && !terminal_)) return;
   const double rate = static_cast<double>(done) / elapsed;
   const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
   const int decile = static_cast<int>(10 * done / total);

@@ -11,8 +11,10 @@ namespace floquet::cli {
 
 class ProgressBar {
  public:
-  // `what` names the work ("chart"), `unit` the items ("points").
-  ProgressBar(std::string what, std::string unit);
+  // `what` names the work ("chart"), `unit` the items ("points"); nothing is shown before
+  // `quiet_seconds`, and nothing at all when `terminal_only` and stderr is not a terminal.
+  ProgressBar(std::string what, std::string unit, double quiet_seconds = 1.0,
+              bool terminal_only = false);
   ~ProgressBar();  // ends the in-place line with a newline if one was drawn
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -23,7 +25,8 @@ class ProgressBar {
   using Clock = std::chrono::steady_clock;
   std::string what_, unit_;
   Clock::time_point start_ = Clock::now();
-  bool terminal_ = false, drawn_ = false;
+  double quiet_seconds_ = 1.0;
+  bool terminal_ = false, terminal_only_ = false, drawn_ = false;
   int last_decile_ = -1;
 };
 

@@ -165,8 +165,9 @@ Action add_exponents_command(CLI::App& app) {
       "exponents", "Floquet multipliers and Poincaré exponents of the model's A(t)");
   sub->add_option("MODEL", args->model, "model file (floquet-model/1, YAML or JSON)")->required();
   sub->add_option("--steps", args->steps,
-                  "steps over one period; 0 = automatic until the error estimate meets --tol")
-      ->check(floquet::cli::non_negative_number);
+                  "steps over one period; 0 = automatic until the error estimate meets --tol "
+                  "(at most 4194304)")
+      ->check(floquet::cli::whole_number_in(0, 1 << 22));
   sub->add_option("--tol", args->tolerance, "relative tolerance of the exponents")
       ->check(floquet::cli::positive_number);
   sub->add_option("--marginal-tol", args->marginal_tolerance,

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "floquet/linearize.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/nonlinear_model_file.hpp"
@@ -23,7 +25,39 @@ struct LinearizeArguments {
   std::string jacobian = "central";  // central | averaged-perturbation
   int phases = 24;
   int harmonics = 4;
+  double fit_tolerance = 1e-3;  // on A_fit_residual and B_fit_residual
+  int max_phases = 1024;
 };
+
+// Phases and harmonics doubled from the given ones until both fit residuals meet
+// --fit-tol (the residual measures what the kept harmonics miss at the sample phases); a fit that
+// still misses at --max-phases is a numerical failure. Updates args->phases/harmonics to the
+// values used (the report records them).
+Linearization linearize_to_tolerance(const NonlinearModel& nonlinear, LinearizationOptions options,
+                                     LinearizeArguments& args) {
+  for (;;) {
+    Linearization r;
+    try {
+      r = linearize(nonlinear.system, nonlinear.guess, options);
+    } catch (const NumericalError& e) {
+      throw NumericalError(std::string("linearize: ") + e.what());
+    }
+    args.phases = options.phases;
+    args.harmonics = options.harmonics;
+    const double residual = std::max(r.A_fit_residual, r.B_fit_residual);
+    if (residual <= args.fit_tolerance) return r;
+    if (2 * options.phases > args.max_phases)
+      throw NumericalError("linearize: the fit residual " + format_number(residual) +
+                           " is above --fit-tol " + format_number(args.fit_tolerance) + " with " +
+                           std::to_string(options.phases) + " phases and " +
+                           std::to_string(options.harmonics) + " harmonics (--max-phases " +
+                           std::to_string(args.max_phases) + "); raise --max-phases or --fit-tol");
+    options.progress("fit residual " + format_number(residual) + " above --fit-tol " +
+                     format_number(args.fit_tolerance) + ": doubling phases and harmonics");
+    options.phases *= 2;
+    options.harmonics = std::max(1, 2 * options.harmonics);
+  }
+}
 
 std::string report_json(const NonlinearModel& model, const Linearization& r,
                         const LinearizeArguments& args) {
@@ -76,6 +110,14 @@ Action add_linearize_command(CLI::App& app) {
       ->check(CLI::IsMember({"central", "averaged-perturbation"}));
   sub->add_option("--report", args->report,
                   "JSON report: steady state, A mean and RMS, fit residuals, aliasing");
+  sub->add_option("--fit-tol", args->fit_tolerance,
+                  "largest fit residual of A(t) and B(t) accepted; above it --phases and "
+                  "--harmonics are doubled until it is met")
+      ->check(floquet::cli::positive_number);
+  sub->add_option("--max-phases", args->max_phases,
+                  "cap of the automatic doubling of --phases (a fit still above --fit-tol there "
+                  "exits 1)")
+      ->check(floquet::cli::positive_number);
   return [args]() {
     require_distinct_outputs({{"--out", args->out}, {"--report", args->report}});
     const NonlinearModel nonlinear = load_nonlinear_model(args->model);
@@ -86,12 +128,7 @@ Action add_linearize_command(CLI::App& app) {
                          ? JacobianMethod::averaged_perturbation
                          : JacobianMethod::central;
     options.progress = [](const std::string& line) { std::cerr << "linearize: " << line << "\n"; };
-    Linearization r;
-    try {
-      r = linearize(nonlinear.system, nonlinear.guess, options);
-    } catch (const NumericalError& e) {
-      throw NumericalError(std::string("linearize: ") + e.what());
-    }
+    const Linearization r = linearize_to_tolerance(nonlinear, options, *args);
     Model model;
     model.name = nonlinear.name.empty() ? "linearized" : nonlinear.name + " (linearized)";
     model.period = nonlinear.period;

@@ -87,12 +87,14 @@ std::vector<int> automatic_modes(const std::vector<ModalBlock>& blocks, Eigen::I
   std::vector<int> chosen;
   Eigen::Index size = 0;
   int first_skipped = -1;
+  Eigen::Index left_at_skip = 0;  // inputs not yet used when it was skipped
   for (std::size_t k = 0; k < blocks.size() && size < m; ++k) {
     if (size + blocks[k].size <= m) {
       chosen.push_back(static_cast<int>(k));
       size += blocks[k].size;
     } else if (first_skipped < 0) {
       first_skipped = static_cast<int>(k);
+      left_at_skip = m - size;
     }
   }
   if (first_skipped >= 0 && !chosen.empty() && chosen.back() > first_skipped) {
@@ -100,9 +102,8 @@ std::vector<int> automatic_modes(const std::vector<ModalBlock>& blocks, Eigen::I
     const ModalBlock& moved = blocks[chosen.back()];
     warnings.push_back("the least stable mode " + std::to_string(first_skipped) + " (exponent " +
                        format_complex(skipped.exponent, 4) +
-                       ", a complex pair) needs 2 inputs and is left as it "
-                       "is; with " +
-                       std::to_string(m) + " input(s) mode " + std::to_string(chosen.back()) +
+                       ", a complex pair) needs 2 inputs but " + std::to_string(left_at_skip) +
+                       " is left, so it stays as it is; mode " + std::to_string(chosen.back()) +
                        " (exponent " + format_complex(moved.exponent, 4) +
                        ") was placed instead; give the modes explicitly, or use 'floquet lqr'");
   }

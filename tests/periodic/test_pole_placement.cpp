@@ -191,10 +191,15 @@ TEST(PolePlacement, AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss) {
   EXPECT_EQ(r.grid_times.size(), r.gains.size());
   const std::size_t j = r.gains.size() / 3;  // the table's samples are the exact gain
   EXPECT_LT((r.gains[j] - r.gain(r.grid_times[j])).norm(), 1e-12 * r.gains[j].norm());
+  // The automatic mode choice skipped the unstable complex pair (mode 1, one input left after
+  // mode 0) and placed the stable mode 3 instead: said, not silent.
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("the least stable mode 1"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("mode 3 (exponent -1.214) was placed instead"), std::string::npos)
+      << r.warnings[0];
   // The harmonic fit of order 8 cannot follow the peak of K_x: said, not silent.
   EXPECT_GT(r.gain_fit_residual, 1e-3);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("harmonic fit of K_x(t)"), std::string::npos);
+  EXPECT_NE(r.warnings[1].find("harmonic fit of K_x(t)"), std::string::npos);
 }
 
 TEST(PolePlacement, AutomaticTableStopsAtTheCapWithAWarning) {
@@ -257,7 +262,10 @@ TEST(PolePlacement, OneInputAndAComplexLeastStablePairWarnsWhatWasChosen) {
   ASSERT_EQ(r.controlled_modes, std::vector<int>{1});
   ASSERT_FALSE(r.warnings.empty());
   const std::string& w = r.warnings.front();
-  EXPECT_NE(w.find("the least stable mode 0 (exponent 0.1+1i, a complex pair)"), std::string::npos)
+  EXPECT_NE(
+      w.find(
+          "the least stable mode 0 (exponent 0.1+1i, a complex pair) needs 2 inputs but 1 is left"),
+      std::string::npos)
       << w;
   EXPECT_NE(w.find("mode 1 (exponent -2) was placed instead"), std::string::npos) << w;
   EXPECT_NE(w.find("floquet lqr"), std::string::npos) << w;

@@ -22,6 +22,7 @@ add_library(floquet_periodic
   src/matrix_market.cpp
   src/input_limits.cpp
   src/atomic_file.cpp
+  src/staged_file_registry.cpp
   src/step_rules.cpp
   src/pim_rule.cpp
   src/fixed_size_rules.cpp

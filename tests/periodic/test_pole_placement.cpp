@@ -191,10 +191,15 @@ TEST(PolePlacement, AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss) {
   EXPECT_EQ(r.grid_times.size(), r.gains.size());
   const std::size_t j = r.gains.size() / 3;  // the table's samples are the exact gain
   EXPECT_LT((r.gains[j] - r.gain(r.grid_times[j])).norm(), 1e-12 * r.gains[j].norm());
+  // The automatic mode choice skipped the unstable complex pair (mode 1, one input left after
+  // mode 0) and placed the stable mode 3 instead: said, not silent.
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("the least stable mode 1"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("mode 3 (exponent -1.214) was placed instead"), std::string::npos)
+      << r.warnings[0];
   // The harmonic fit of order 8 cannot follow the peak of K_x: said, not silent.
   EXPECT_GT(r.gain_fit_residual, 1e-3);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("harmonic fit of K_x(t)"), std::string::npos);
+  EXPECT_NE(r.warnings[1].find("harmonic fit of K_x(t)"), std::string::npos);
 }
 
 TEST(PolePlacement, AutomaticTableStopsAtTheCapWithAWarning) {
@@ -237,6 +242,37 @@ TEST(PolePlacement, SmoothGainNeedsOnlyTheFirstTable) {
   PlacementOptions invalid;
   invalid.grid = -1;
   EXPECT_THROW(place_exponents(A, B, request, invalid), InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// One input, the least stable mode a complex pair (0.1 ± i, unstable): it cannot be placed with
+// one input, so the automatic choice moves the stable real mode (−2) and says so, naming both.
+TEST(PolePlacement, OneInputAndAComplexLeastStablePairWarnsWhatWasChosen) {
+  using namespace floquet;
+  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(3, 3), B0(3, 1);
+  A0 << 0.1, 1.0, 0.0, -1.0, 0.1, 0.0, 0.0, 0.0, -2.0;
+  B0 << 1.0, 1.0, 1.0;
+  const auto A = PeriodicMatrix::constant(1.0, A0), B = PeriodicMatrix::constant(1.0, B0);
+  PlacementRequest request;
+  request.exponents = {-3.0};
+  const PlacementResult r = place_exponents(A, B, request);
+  ASSERT_EQ(r.controlled_modes, std::vector<int>{1});
+  ASSERT_FALSE(r.warnings.empty());
+  const std::string& w = r.warnings.front();
+  EXPECT_NE(
+      w.find(
+          "the least stable mode 0 (exponent 0.1+1i, a complex pair) needs 2 inputs but 1 is left"),
+      std::string::npos)
+      << w;
+  EXPECT_NE(w.find("mode 1 (exponent -2) was placed instead"), std::string::npos) << w;
+  EXPECT_NE(w.find("floquet lqr"), std::string::npos) << w;
+  // Asked for explicitly, the same placement carries no such warning.
+  request.modes = {1};
+  for (const std::string& other : place_exponents(A, B, request).warnings)
+    EXPECT_EQ(other.find("least stable"), std::string::npos) << other;
 }
 
 }  // namespace

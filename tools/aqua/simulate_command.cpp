@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -11,7 +12,11 @@
 #include "commands.hpp"
 #include "floquet/atomic_file.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "json_writer.hpp"
+#include "output_files.hpp"
+#include "progress_bar.hpp"
+#include "trajectory_sidecar.hpp"
 
 namespace aqua::cli {
 namespace {
@@ -35,6 +40,8 @@ struct SimulateArguments {
   bool json = false;
 };
 
+constexpr double max_duration = 1e5;  // (s)
+
 void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v, int n) {
   w.key(key).inline_array(v, static_cast<std::size_t>(n));
 }
@@ -42,6 +49,12 @@ void write_vector(floquet::cli::JsonWriter& w, const char* key, const double* v,
 SimulationOptions simulation_options(const SimulateArguments& a) {
   using floquet::InputError;
   SimulationOptions options;
+  // Issue 16 measured 24 s of computing for 8000 s simulated: the cap keeps a typo (an extra zero)
+  // from running for hours.
+  if (a.duration > max_duration)
+    throw InputError("", "--duration",
+                     floquet::format_number(a.duration, 6) + " s is above the cap of " +
+                         floquet::format_number(max_duration, 6) + " s; split the run");
   options.duration = a.duration;
   options.output_interval = a.output_interval;
   options.paddle = paddle_options(a.model);
@@ -126,7 +139,7 @@ SimulationResult simulate_force_command(const SimulateArguments& a,
   };
   description = std::string("force command through the reverse model (") +
                 (map ? "forward-model thrust map" : "thesis law 2.29") + "), updated every " +
-                std::to_string(schedule.interval) + " s";
+                floquet::format_number(schedule.interval, 6) + " s";
   return simulate(parameters, schedule, initial, options);
 }
 
@@ -196,7 +209,12 @@ int run(const SimulateArguments& a, const CLI::App& command) {
     throw InputError("", a.ideal_force ? "--ideal-force" : "--thesis-law", "needs --force");
   if (a.ideal_force && a.thesis_law)
     throw InputError("", "--ideal-force/--thesis-law", "give at most one");
-  const SimulationOptions options = simulation_options(a);
+  SimulationOptions options = simulation_options(a);
+  // Past 2 s of computing, the simulated time on a terminal (a pipe or file stays clean).
+  floquet::cli::ProgressBar progress("aqua simulate", "s simulated", 2.0, true);
+  options.progress = [&progress](double t, double duration) {
+    progress.update(static_cast<std::size_t>(t), static_cast<std::size_t>(std::ceil(duration)));
+  };
   InitialConditions initial;
   if (!std::isfinite(a.initial_speed)) throw InputError("", "--initial-speed", "must be finite");
   initial.nu[state_index::u - state_index::nu] = a.initial_speed;
@@ -212,7 +230,15 @@ int run(const SimulateArguments& a, const CLI::App& command) {
   } else {
     result = simulate_force_command(a, parameters, initial, options, description);
   }
-  if (!a.out.empty()) floquet::write_file_atomically(a.out, trajectory_csv(result));
+  if (!a.out.empty()) {
+    std::vector<floquet::cli::OutputFile> outputs{{a.out, trajectory_csv(result), "--out"}};
+    if (a.out != "-")
+      outputs.push_back(
+          {trajectory_sidecar_path(a.out).string(),
+           trajectory_sidecar_json(result, std::filesystem::path(a.out).filename().string()),
+           "--out (sidecar)"});
+    floquet::cli::write_outputs(outputs);
+  }
   if (a.json)
     print_json(a, parameters, result);
   else
@@ -261,7 +287,9 @@ Action add_simulate_command(CLI::App& app) {
   command->add_option("--rtol", a.relative_tolerance, "integrator relative tolerance")
       ->capture_default_str();
   command->add_option("--out", a.out,
-                      "trajectory CSV (t,X,Y,Z,phi,theta,psi,u,v,w,p,q,r, paddle angles, forces)");
+                      "trajectory CSV, columns " + trajectory_columns_help() +
+                          "; beside it RUN.json: the columns' units and the commanded gait; "
+                          "'-' = standard output (no sidecar)");
   command->add_flag("--json", a.json, "machine-readable summary on standard output");
   return [arguments, command] { return run(*arguments, *command); };
 }

@@ -42,7 +42,7 @@ run big "$floquet" exponents "$folder/big.yaml" --steps 16
 echo "big model: exit $code, stderr: $(cat "$folder/big.err")"
 check '[ "$code" = 1 ]' "exit code $code, expected 1"
 check '[ "$(wc -l <"$folder/big.err")" = 1 ]' "stderr must be one line"
-check 'grep -q "^floquet: numerical failure: out of memory" "$folder/big.err"' \
+check 'grep -q "^floquet: error: out of memory" "$folder/big.err"' \
   "stderr must say out of memory"
 check '[ ! -s "$folder/big.out" ]' "no output on stdout"
 

@@ -25,6 +25,6 @@ int main(int argc, char** argv) try {
                                      {"compare-controllers", add_compare_controllers_command(app)}},
                                     "aqua");
 } catch (const std::bad_alloc&) {
-  std::fputs("aqua: numerical failure: out of memory\n", stderr);
+  std::fputs("aqua: error: out of memory\n", stderr);
   return 1;
 }

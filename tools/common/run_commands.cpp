@@ -72,7 +72,9 @@ int run_commands(CLI::App& app, int argc, char** argv,
   } catch (const std::system_error& e) {
     // A thread that cannot be started (EAGAIN) is the address space or the process limit.
     const bool resources = e.code() == std::errc::resource_unavailable_try_again;
-    std::cerr << program << (resources ? ": numerical failure: out of resources: " : ": failure: ")
+    std::cerr << program
+              << (resources ? ": error: numerical failure: out of resources: "
+                            : ": error: failure: ")
               << one_line(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {

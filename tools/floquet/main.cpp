@@ -25,6 +25,6 @@ int main(int argc, char** argv) try {
                        {"h2norm", add_h2norm_command(app)}},
                       "floquet");
 } catch (const std::bad_alloc&) {
-  std::fputs("floquet: numerical failure: out of memory\n", stderr);
+  std::fputs("floquet: error: out of memory\n", stderr);
   return 1;
 }

@@ -43,15 +43,20 @@ int zero_mode(const PeriodicMatrix& A) {
   return -1;
 }
 
+// The first stage: the zero mode to −1 (one input, one mode).
+PlacementResult zero_mode_to_minus_one(const RotatedAxis& axis) {
+  PlacementRequest request;
+  request.exponents = {-1.0};
+  request.modes = {zero_mode(axis.A)};
+  return place_exponents(axis.A, axis.B, request);
+}
+
 // Zero mode to −1 first, then the velocity mode (a) to −2: a single-input full placement, whose
 // gain is unique: in z, s² − (a + k₁) s − k₂ = (s + 1)(s + 2), K_z = (−3 − a, −2), so the table
 // must be K_z R(t_j)ᵀ.
 TEST(StagedPlacement, SecondStageCompletesTheUniqueSingleInputPlacement) {
   const RotatedAxis axis;
-  PlacementRequest first_request;
-  first_request.exponents = {-1.0};
-  first_request.modes = {zero_mode(axis.A)};
-  const PlacementResult first = place_exponents(axis.A, axis.B, first_request);
+  const PlacementResult first = zero_mode_to_minus_one(axis);
   PlacementStage stage;
   stage.from = {a};
   stage.exponents = {-2.0};
@@ -76,10 +81,7 @@ TEST(StagedPlacement, SecondStageCompletesTheUniqueSingleInputPlacement) {
 
 TEST(StagedPlacement, StagesThatDoNotFitAreInputErrors) {
   const RotatedAxis axis;
-  PlacementRequest first_request;
-  first_request.exponents = {-1.0};
-  first_request.modes = {zero_mode(axis.A)};
-  const PlacementResult first = place_exponents(axis.A, axis.B, first_request);
+  const PlacementResult first = zero_mode_to_minus_one(axis);
   const auto field_of = [&](const PlacementStage& stage) -> std::string {
     try {
       place_more_exponents(axis.A, axis.B, first, stage);

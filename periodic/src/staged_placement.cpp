@@ -107,8 +107,28 @@ Eigen::MatrixXd scattered(const Eigen::MatrixXd& stage_gain, const std::vector<i
   return full;
 }
 
+// first + second (second's rows scattered to the inputs): a harmonic series when both are (the
+// harmonic fits are, and the sidecar writes their terms), else a callable.
 PeriodicMatrix summed_gain(const PeriodicMatrix& first, const PeriodicMatrix& second,
                            const std::vector<int>& inputs, Eigen::Index input_count) {
+  if (first.has_harmonic_series() && second.has_harmonic_series()) {
+    std::vector<Harmonic> terms = first.harmonics();
+    for (const Harmonic& h : second.harmonics()) {
+      const Eigen::MatrixXd c = scattered(h.cos, inputs, input_count),
+                            s = scattered(h.sin, inputs, input_count);
+      auto same = std::find_if(terms.begin(), terms.end(),
+                               [&](const Harmonic& t) { return t.order == h.order; });
+      if (same == terms.end()) {
+        terms.push_back({h.order, c, s});
+      } else {
+        same->cos += c;
+        same->sin += s;
+      }
+    }
+    return PeriodicMatrix::harmonic(
+        first.period(),
+        first.constant_term() + scattered(second.constant_term(), inputs, input_count), terms);
+  }
   return PeriodicMatrix::callable(
       first.period(), first.rows(), first.cols(), [first, second, inputs, input_count](double t) {
         return Eigen::MatrixXd(first(t) + scattered(second(t), inputs, input_count));

@@ -71,6 +71,9 @@ TEST(StagedPlacement, SecondStageCompletesTheUniqueSingleInputPlacement) {
     EXPECT_LT((both.gains[j] - expected).norm(), 1e-7) << "t = " << t;
   }
   EXPECT_LT((both.gain(0.3) - Kz * axis.R.value(0.3, false).transpose()).norm(), 1e-7);
+  // The harmonic fit stays a harmonic series (the sum of the stages' fits) and fits the gain.
+  ASSERT_TRUE(both.gain_fit.has_harmonic_series());
+  EXPECT_LT((both.gain_fit(0.3) - both.gain(0.3)).norm(), 1e-6);
   // The whole closed loop: −1 kept from the first stage, −2 from the second.
   ASSERT_EQ(both.achieved.size(), 2);
   EXPECT_LT(

@@ -355,6 +355,9 @@ TEST(FloquetController, BadOptionsOrAWrongModelAreInputErrors) {
   o.gains.modes = {0, 1, -3};
   expect_input_error(lin, o, "gains.modes[2]");
   o = {};
+  o.gains.surge_velocity_exponent = 0.5;  // must be < 0
+  expect_input_error(lin, o, "gains.surge_velocity_exponent");
+  o = {};
   o.gains.exponents.assign(5, {-1.0, 0.0});  // six inputs need six exponents
   EXPECT_THROW(aqua::FloquetController(p, lin, o), floquet::InputError);
 

@@ -6,6 +6,7 @@ add_library(floquet_linalg
   src/gauss_legendre.cpp
 )
 add_library(floquet::linalg ALIAS floquet_linalg)
+floquet_precompile_headers(floquet_linalg)
 target_include_directories(floquet_linalg PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # POSITION_INDEPENDENT_CODE: the static library also goes into the Python module (a shared object).

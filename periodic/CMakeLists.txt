@@ -40,6 +40,7 @@ add_library(floquet_periodic
   src/periodic_lyapunov.cpp src/periodic_h2_norm.cpp src/stein_equation.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
+floquet_precompile_headers(floquet_periodic)
 target_include_directories(floquet_periodic PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # POSITION_INDEPENDENT_CODE: the static library also goes into the Python module (a shared object).

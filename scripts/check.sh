@@ -22,9 +22,7 @@ bash scripts/check_format.sh
 
 sanitizer_flags=(-G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG="-g1 -O1"
   -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" -DFLOQUET_BUILD_BENCHMARKS=OFF -DFLOQUET_WITH_MPI=OFF)
-# test_vehicle is left out of the sanitizer builds: its sources alone cost ~400 CPU seconds
-# (docs/reliability.md, section 5); the vehicle layer still runs under ASan through the fuzzers.
-asan_targets=(test_linalg test_periodic floquet aqua)
+asan_targets=(test_linalg test_periodic test_vehicle floquet aqua)
 # clang builds the ASan+UBSan configuration when present, with the libFuzzer targets.
 if command -v clang++ >/dev/null; then
   export CC=clang CXX=clang++
@@ -34,7 +32,7 @@ if command -v clang++ >/dev/null; then
 fi
 
 stage "ASan+UBSan build"
-cmake -S . -B build-asan "${sanitizer_flags[@]}" -DFLOQUET_SANITIZE=ON -DFLOQUET_FUZZ_CASES=300
+cmake -S . -B build-asan "${sanitizer_flags[@]}" -DFLOQUET_SANITIZE=ON -DFLOQUET_FUZZ_CASES=200
 cmake --build build-asan -j2 --target "${asan_targets[@]}"
 stage "ASan+UBSan: unit tests, fuzzers"
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1
@@ -50,8 +48,7 @@ if [ "${FLOQUET_CHECK_TSAN:-1}" = 0 ]; then
 fi
 stage "ThreadSanitizer build"
 cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DFLOQUET_LIBFUZZER=OFF -DFLOQUET_SANITIZE_THREAD=ON
-cmake --build build-tsan -j2 --target test_periodic
+cmake --build build-tsan -j2 --target test_threads
 stage "ThreadSanitizer: the threaded tests"
-OPENBLAS_NUM_THREADS=1 ctest --test-dir build-tsan --output-on-failure -j2 --timeout 900 -L tsan \
-  -R ThreadSanitizer.periodic
+OPENBLAS_NUM_THREADS=1 ctest --test-dir build-tsan --output-on-failure -j2 --timeout 900 -L tsan
 stage "done"

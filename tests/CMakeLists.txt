@@ -44,6 +44,7 @@ add_executable(test_linalg
   lib/test_gauss_legendre.cpp)
 target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
 floquet_add_gtests(test_linalg unit)
+floquet_precompile_headers(test_linalg TESTS)
 
 add_executable(test_periodic
   periodic/test_periodic_matrix.cpp
@@ -72,6 +73,7 @@ target_compile_definitions(test_periodic PRIVATE
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 floquet_add_gtests(test_periodic unit)
+floquet_precompile_headers(test_periodic TESTS)
 floquet_mark_slow(unit
   PolePlacement.DampedMathieuWithOneInput
   PolePlacement.TwelveStateSyntheticModelWithSixInputs
@@ -89,6 +91,7 @@ target_compile_definitions(test_cli PRIVATE
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_cli floquet make_synthetic_models)
 floquet_add_gtests(test_cli cli)
+floquet_precompile_headers(test_cli TESTS)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
   Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest
   LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
@@ -115,6 +118,7 @@ target_include_directories(test_vehicle PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_compile_definitions(test_vehicle PRIVATE
   AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
 floquet_add_gtests(test_vehicle unit)
+floquet_precompile_headers(test_vehicle TESTS)
 floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.SimulatedMeanForceMatchesTheCommand
   AquaThrustMap.MatchesTheForwardModelBetweenNodes ReferenceFile.LimitsOnLinesRowsAndTheKindOfFile
   AquaDirectionalStability.StraightSwimYawExponentsWithAndWithoutHullLift
@@ -234,13 +238,33 @@ if(NOT FLOQUET_SANITIZE AND NOT FLOQUET_SANITIZE_THREAD)
 endif()
 
 # The tests whose code runs on several threads (stepping, charts, concurrent instantiation of a
-# parametric model, the paddle force map): under ThreadSanitizer (FLOQUET_SANITIZE_THREAD=ON) they
-# are one test per binary, label tsan (scripts/check.sh builds only these two binaries).
+# parametric model, copies of a nonlinear system, the paddle force map): under ThreadSanitizer
+# (FLOQUET_SANITIZE_THREAD=ON) they are one binary, test_threads, built from only their sources, and
+# one test, label tsan (scripts/check.sh builds just this binary in that configuration).
 if(FLOQUET_SANITIZE_THREAD)
-  add_test(NAME ThreadSanitizer.periodic COMMAND test_periodic
-    --gtest_filter=Monodromy.FactorsAreIdenticalForAnyThreadCount:Exponents.ResultsDoNotDependOnTheThreadCount:Chart.*:ParametricModel.ConcurrentInstantiationGivesTheSequentialResults)
-  add_test(NAME ThreadSanitizer.vehicle COMMAND test_vehicle
-    --gtest_filter=PaddleForceMap.MatchesTheSteadyStatesBetweenNodes)
-  set_tests_properties(ThreadSanitizer.periodic ThreadSanitizer.vehicle PROPERTIES
+  add_executable(test_threads
+    periodic/test_monodromy.cpp
+    periodic/test_exponents.cpp
+    periodic/test_chart.cpp
+    periodic/test_parametric_model.cpp
+    periodic/test_nonlinear_model_file.cpp
+    vehicle/test_paddle_force_map.cpp)
+  target_include_directories(test_threads PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
+  target_link_libraries(test_threads PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
+  target_compile_definitions(test_threads PRIVATE
+    FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+    FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
+  floquet_precompile_headers(test_threads TESTS)
+  set(threaded_tests
+    Monodromy.FactorsAreIdenticalForAnyThreadCount
+    Exponents.ResultsDoNotDependOnTheThreadCount
+    Chart.*
+    ParametricModel.ConcurrentInstantiationGivesTheSequentialResults
+    NonlinearModelFile.CopiesEvaluateCorrectlyFromSeveralThreads
+    PaddleForceMap.MatchesTheSteadyStatesBetweenNodes)
+  list(JOIN threaded_tests ":" threaded_filter)
+  add_test(NAME ThreadSanitizer.threads COMMAND test_threads --gtest_filter=${threaded_filter})
+  set_tests_properties(ThreadSanitizer.threads PROPERTIES
     LABELS tsan TIMEOUT 900 ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
 endif()

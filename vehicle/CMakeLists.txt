@@ -30,6 +30,7 @@ add_library(floquet_vehicle
   src/closed_loop.cpp
 )
 add_library(floquet::vehicle ALIAS floquet_vehicle)
+floquet_precompile_headers(floquet_vehicle)
 target_include_directories(floquet_vehicle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # POSITION_INDEPENDENT_CODE: the static library also goes into the Python module (a shared object).

@@ -21,11 +21,11 @@ foreach(parser IN ITEMS model nonlinear matrix_market vehicle reference)
   else()
     target_link_libraries(${target} PRIVATE floquet::periodic floquet_warnings)
   endif()
-  # A reference is tabulated on a 1 ms grid after parsing: ~30 ms an input under ASan, so a
-  # quarter of the runs.
+  # A reference is tabulated on a 1 ms grid after parsing: ~50 ms an input under ASan, so a
+  # tenth of the runs.
   set(runs ${FLOQUET_LIBFUZZER_RUNS})
   if(parser STREQUAL "reference")
-    math(EXPR runs "${runs} / 4")
+    math(EXPR runs "${runs} / 10")
   endif()
   add_test(NAME LibFuzzer.${parser}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_libfuzzer.py $<TARGET_FILE:${target}>

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "floquet/errors.hpp"
 #include "floquet/linalg/expm.hpp"
@@ -13,7 +12,6 @@
 namespace {
 
 using namespace floquet;
-constexpr double pi = std::numbers::pi;
 
 // A smooth, non-commuting 2×2 system with an exact monodromy exp(A_lti P).
 struct RotatingSystem {

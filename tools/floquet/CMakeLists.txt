@@ -1,6 +1,7 @@
 add_executable(floquet main.cpp exponents_command.cpp factors_command.cpp place_command.cpp
   linearize_command.cpp chart_command.cpp distributed_chart.cpp model_settings.cpp
   lqr_command.cpp lyapunov_command.cpp h2norm_command.cpp riccati_problem.cpp)
+floquet_precompile_headers(floquet CLI)
 target_include_directories(floquet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(floquet PRIVATE floquet::periodic floquet_cli_common CLI11::CLI11 floquet_warnings)
 # MPI (mpirun -np K floquet chart …) lives in the plugin floquet_mpi.so, loaded by

@@ -17,6 +17,7 @@ add_library(floquet_periodic
   src/periodic_matrix.cpp
   src/model_file.cpp
   src/model_reader.cpp
+  src/packed_matrices.cpp
   src/model_expressions.cpp
   src/parametric_model.cpp
   src/matrix_market.cpp

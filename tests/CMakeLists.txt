@@ -50,6 +50,7 @@ add_executable(test_periodic
   periodic/test_periodic_matrix.cpp
   periodic/test_model_file.cpp
   periodic/test_model_file_cost.cpp
+  periodic/test_packed_matrices.cpp
   periodic/test_parametric_model.cpp
   periodic/test_monodromy.cpp
   periodic/test_exponents.cpp
@@ -68,7 +69,7 @@ add_executable(test_periodic
   periodic/test_periodic_riccati.cpp
   periodic/test_periodic_lyapunov.cpp)
 target_include_directories(test_periodic PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
-target_link_libraries(test_periodic PRIVATE floquet::periodic GTest::gtest_main floquet_warnings)
+target_link_libraries(test_periodic PRIVATE floquet::periodic floquet::yaml GTest::gtest_main floquet_warnings)
 target_compile_definitions(test_periodic PRIVATE
   FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
   FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

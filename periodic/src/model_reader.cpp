@@ -320,8 +320,11 @@ class ModelReader : public YamlReader {
 }  // namespace
 
 Model read_model(const YAML::Node& root, const std::string& source,
-                 const std::filesystem::path& base_folder, ModelExpressions& expressions) {
-  return ModelReader(source, base_folder, expressions).model(root);
+                 const std::filesystem::path& base_folder, ModelExpressions& expressions,
+                 const PackedMatrices* packed) {
+  ModelReader reader(source, base_folder, expressions);
+  reader.use_packed(packed);
+  return reader.model(root);
 }
 
 }  // namespace floquet::detail

@@ -8,13 +8,16 @@
 #include <filesystem>
 #include <string>
 
+#include "floquet/internal/packed_matrices.hpp"
 #include "floquet/model_file.hpp"
 #include "model_expressions.hpp"
 
 namespace floquet::detail {
 
-// Throws InputError naming the file, the key path and the line for every problem.
+// Throws InputError naming the file, the key path and the line for every problem. `packed`: the
+// matrices parse_yaml packed out of the text, if it was given a PackedMatrices.
 Model read_model(const YAML::Node& root, const std::string& source,
-                 const std::filesystem::path& base_folder, ModelExpressions& expressions);
+                 const std::filesystem::path& base_folder, ModelExpressions& expressions,
+                 const PackedMatrices* packed = nullptr);
 
 }  // namespace floquet::detail

@@ -126,8 +126,9 @@ Model ParametricModel::instantiate(const std::vector<double>& values) const {
 ParametricModel parse_parametric_model(const std::string& text, const std::string& source,
                                        const std::filesystem::path& base_folder) {
   auto impl = std::make_shared<ParametricModel::Implementation>(source);
-  impl->base =
-      detail::read_model(detail::parse_yaml(text, source), source, base_folder, impl->expressions);
+  detail::PackedMatrices packed;  // the numeric matrices, read without yaml-cpp's scanner
+  impl->base = detail::read_model(detail::parse_yaml(text, source, &packed), source, base_folder,
+                                  impl->expressions, &packed);
   ParametricModel model;
   model.impl_ = std::move(impl);
   return model;

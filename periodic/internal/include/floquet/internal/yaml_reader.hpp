@@ -21,6 +21,7 @@
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/input_limits.hpp"
+#include "floquet/internal/packed_matrices.hpp"
 #include "floquet/matrix_market.hpp"
 
 namespace floquet::detail {
@@ -120,8 +121,14 @@ class YamlReader {
     return out;
   }
 
+  // Matrices packed out of the text before parsing (PackedMatrices), which matrix() returns for
+  // their nodes; nullptr (the default) when the text was parsed as it is.
+  void use_packed(const PackedMatrices* packed) { packed_ = packed; }
+
   // A row-major nested list, or {matrix-market: FILE}.
   Eigen::MatrixXd matrix(const YAML::Node& node, const std::string& field) const {
+    if (packed_)
+      if (const Eigen::MatrixXd* kept = packed_->find(node)) return *kept;
     if (node.IsMap()) {
       require_keys(node, field, {"matrix-market"});
       if (!node["matrix-market"]) fail(node, field + ".matrix-market", "missing");
@@ -202,15 +209,19 @@ class YamlReader {
  protected:
   std::string file_;
   std::filesystem::path base_;
+  const PackedMatrices* packed_ = nullptr;
 };
 
 // YAML (or JSON) text parsed into a node; syntax errors become InputError with the line, and so
 // does nesting beyond input_limits::document_nesting (checked first, so that yaml-cpp's recursion
-// stays shallow) or beyond yaml-cpp's own depth guard (block nesting by indentation).
-inline YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+// stays shallow) or beyond yaml-cpp's own depth guard (block nesting by indentation). With
+// `packed`, the flow matrices it can take are read by it first (see PackedMatrices) and the reader
+// that walks the node must be given it (YamlReader::use_packed).
+inline YAML::Node parse_yaml(const std::string& text, const std::string& source,
+                             PackedMatrices* packed = nullptr) {
   input_limits::check_document_nesting(text, source);
   try {
-    return YAML::Load(text);
+    return packed ? YAML::Load(packed->pack(text)) : YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(source, "",
                      "nesting of lists and mappings exceeds yaml-cpp's limit (" +

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "floquet/internal/yaml_reader.hpp"
@@ -132,7 +133,9 @@ TEST(PackedMatrices, WhatTheReaderWouldRejectOrReadOtherwiseStaysInTheText) {
   }
 }
 
-TEST(PackedMatrices, ModelErrorsAfterAPackedMatrixKeepTheirLine) {
+// The message and line of the InputError that loading `tail` after a two-line packed constant
+// part throws.
+std::pair<std::string, int> load_error(const std::string& tail) {
   const floquet::testing::TemporaryFolder folder;
   const std::filesystem::path path = folder.path() / "model.yaml";
   write_text(path,
@@ -142,35 +145,29 @@ TEST(PackedMatrices, ModelErrorsAfterAPackedMatrixKeepTheirLine) {
              "  constant: [[0, 1],\n"
              "             [-2, -0.1]]\n"
              "  harmonics:\n"
-             "    - order: 1\n"
-             "      cos: [[0, 0],\n"
-             "            [1, 0]]\n"
-             "      sine: [[0, 0], [1, 0]]\n");
+             "    - order: 1\n" +
+                 tail);
   try {
     floquet::load_model(path);
-    ADD_FAILURE() << "no error";
   } catch (const floquet::InputError& e) {
-    EXPECT_EQ(e.line(), 10) << e.what();
-    EXPECT_NE(std::string(e.what()).find("A.harmonics[0].sine"), std::string::npos) << e.what();
+    return {e.what(), e.line()};
   }
-  write_text(path,
-             "format: floquet-model/1\n"
-             "period: 1\n"
-             "A:\n"
-             "  constant: [[0, 1],\n"
-             "             [-2, -0.1]]\n"
-             "  harmonics:\n"
-             "    - order: 1\n"
-             "      cos: [[0, 0, 0],\n"
-             "            [1, 0, 0]]\n");
-  try {
-    floquet::load_model(path);
-    ADD_FAILURE() << "no error";
-  } catch (const floquet::InputError& e) {
-    EXPECT_EQ(e.line(), 8) << e.what();
-    EXPECT_NE(std::string(e.what()).find("expected a 2x2 matrix, got 2x3"), std::string::npos)
-        << e.what();
-  }
+  ADD_FAILURE() << "no error";
+  return {"", 0};
+}
+
+TEST(PackedMatrices, ModelErrorsAfterAPackedMatrixKeepTheirLine) {
+  const auto [unknown_key, unknown_key_line] = load_error(
+      "      cos: [[0, 0],\n"
+      "            [1, 0]]\n"
+      "      sine: [[0, 0], [1, 0]]\n");
+  EXPECT_EQ(unknown_key_line, 10) << unknown_key;
+  EXPECT_NE(unknown_key.find("A.harmonics[0].sine"), std::string::npos) << unknown_key;
+  const auto [shape, shape_line] = load_error(
+      "      cos: [[0, 0, 0],\n"
+      "            [1, 0, 0]]\n");
+  EXPECT_EQ(shape_line, 8) << shape;
+  EXPECT_NE(shape.find("expected a 2x2 matrix, got 2x3"), std::string::npos) << shape;
 }
 
 }  // namespace

@@ -12,8 +12,11 @@
 # -DFLOQUET_PRECOMPILE_HEADERS=OFF builds everything without it.
 option(FLOQUET_PRECOMPILE_HEADERS "Precompile the heavy third-party headers of the larger targets" ON)
 
-set(FLOQUET_PCH_CORE <algorithm> <cmath> <complex> <filesystem> <functional> <memory> <optional>
-  <sstream> <string> <vector> <Eigen/Dense>)
+# Not <complex>: included before Eigen, it changes the code GCC 12 generates for Eigen's complex
+# matrix-vector kernels (lib/src/eigen.cpp), and with it the last bits of some multipliers; without
+# it a build with the precompiled headers computes exactly what a build without them computes.
+set(FLOQUET_PCH_CORE <algorithm> <cmath> <filesystem> <functional> <memory> <optional> <sstream>
+  <string> <vector> <Eigen/Dense>)
 
 # floquet_precompile_headers(TARGET [TESTS] [CLI]): the core set, plus GoogleTest (TESTS) or CLI11
 # (CLI).

@@ -290,15 +290,11 @@ class ModelReader : public YamlReader {
   }
 
   // A plain scalar that reads as a number, or one of YAML's .inf/.nan (which number() rejects).
-  static bool numeric_text(std::string s) {
-    if (!s.empty() && s[0] == '+') s.erase(0, 1);
-    if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "-.inf" || s == "-.Inf" || s == "-.INF" ||
-        s == ".nan" || s == ".NaN" || s == ".NAN")
-      return true;
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    return !s.empty() && end == s.data() + s.size() &&
-           (ec == std::errc() || ec == std::errc::result_out_of_range);
+  static bool numeric_text(const std::string& s) {
+    if (is_yaml_special_float(s)) return true;
+    const PlainNumber n = read_plain_number(s);
+    return !s.empty() && n.whole &&
+           (n.error == std::errc() || n.error == std::errc::result_out_of_range);
   }
 
   // With parameters, a quoted scalar or a plain one that is not a number is an expression.
@@ -318,6 +314,10 @@ class ModelReader : public YamlReader {
 };
 
 }  // namespace
+
+std::set<std::string, std::less<>> packable_matrix_keys() {
+  return {"constant", "cos", "sin"};
+}
 
 Model read_model(const YAML::Node& root, const std::string& source,
                  const std::filesystem::path& base_folder, ModelExpressions& expressions,

@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <functional>
+#include <set>
 #include <string>
 
 #include "floquet/internal/packed_matrices.hpp"
@@ -13,6 +15,10 @@
 #include "model_expressions.hpp"
 
 namespace floquet::detail {
+
+// The keys of floquet-model/1 whose values read_model reads only as matrices (constant, cos, sin):
+// those PackedMatrices may take out of the text.
+std::set<std::string, std::less<>> packable_matrix_keys();
 
 // Throws InputError naming the file, the key path and the line for every problem. `packed`: the
 // matrices parse_yaml packed out of the text, if it was given a PackedMatrices.

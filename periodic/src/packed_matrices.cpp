@@ -5,7 +5,10 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <set>
 #include <string_view>
+
+#include "floquet/internal/plain_number.hpp"
 
 namespace floquet::detail {
 namespace {
@@ -53,8 +56,9 @@ bool value_starts_at(const std::string& text, std::size_t at) {
   return c == ':' || c == '-' || c == '[' || c == '{' || c == ',';
 }
 
-// Whether the `[` at `open` is the value of a key constant, cos or sin (plain or "quoted").
-bool follows_matrix_key(const std::string& text, std::size_t open) {
+// Whether the `[` at `open` is the value of one of `keys` (plain or "quoted").
+bool follows_matrix_key(const std::string& text, std::size_t open,
+                        const std::set<std::string, std::less<>>& keys) {
   std::size_t i = open;
   while (i > 0 && is_space(text[i - 1]))
     --i;
@@ -66,7 +70,7 @@ bool follows_matrix_key(const std::string& text, std::size_t open) {
   while (begin > 0 && std::isalpha(static_cast<unsigned char>(text[begin - 1])))
     --begin;
   const std::string_view key(text.data() + begin, end - begin);
-  if (key != "constant" && key != "cos" && key != "sin") return false;
+  if (!keys.count(key)) return false;
   if (quoted) {
     if (begin == 0 || text[begin - 1] != '"') return false;
     --begin;
@@ -74,16 +78,11 @@ bool follows_matrix_key(const std::string& text, std::size_t open) {
   return value_starts_at(text, begin);
 }
 
-// One entry as YamlReader::number() reads a plain scalar: an optional '+', then std::from_chars
-// over the whole token, finite.
+// One entry as YamlReader::number() accepts it: a plain number, finite.
 std::optional<double> finite_number(std::string_view token) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
+  const PlainNumber n = read_plain_number(token);
+  if (!n.ok() || !std::isfinite(n.value)) return std::nullopt;
+  return n.value;
 }
 
 struct FlowMatrix {
@@ -97,30 +96,27 @@ class FlowMatrixReader {
   FlowMatrixReader(const std::string& text, std::size_t open) : text_(text), at_(open + 1) {}
 
   std::optional<FlowMatrix> read() {
-    std::vector<std::vector<double>> rows;
+    std::vector<double> values;  // row-major
+    std::size_t rows = 0, cols = 0;
     do {
       skip_blanks();
-      if (!take('[')) return std::nullopt;
-      std::optional<std::vector<double>> row = read_row();
-      if (!row || (!rows.empty() && row->size() != rows.front().size())) return std::nullopt;
-      rows.push_back(std::move(*row));
+      if (!take('[') || !read_row(values)) return std::nullopt;
+      if (rows == 0) cols = values.size();
+      if (values.size() != (++rows) * cols) return std::nullopt;  // a row of another length
       skip_blanks();
     } while (take(','));
     if (!take(']') || !ends_the_value()) return std::nullopt;
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     FlowMatrix out;
-    out.matrix.resize(static_cast<Eigen::Index>(rows.size()),
-                      static_cast<Eigen::Index>(rows.front().size()));
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      for (std::size_t j = 0; j < rows[i].size(); ++j)
-        out.matrix(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+    out.matrix = Eigen::Map<const RowMajor>(values.data(), static_cast<Eigen::Index>(rows),
+                                            static_cast<Eigen::Index>(cols));
     out.end = at_;
     return out;
   }
 
  private:
-  // Numbers separated by commas up to the row's ']'.
-  std::optional<std::vector<double>> read_row() {
-    std::vector<double> row;
+  // Appends the numbers of one row, separated by commas, up to its ']'.
+  bool read_row(std::vector<double>& row) {
     do {
       skip_blanks();
       const std::size_t begin = at_;
@@ -129,12 +125,11 @@ class FlowMatrixReader {
         ++at_;
       const std::optional<double> value =
           finite_number(std::string_view(text_.data() + begin, at_ - begin));
-      if (!value) return std::nullopt;
+      if (!value) return false;
       row.push_back(*value);
       skip_blanks();
     } while (take(','));
-    if (!take(']')) return std::nullopt;
-    return row;
+    return take(']');
   }
 
   // After the matrix: its line ends (perhaps with a comment) or its flow collection goes on.
@@ -199,7 +194,8 @@ std::string PackedMatrices::pack(const std::string& text) {
       continue;
     }
     std::optional<FlowMatrix> flow;
-    if (text[i] == '[' && follows_matrix_key(text, i)) flow = FlowMatrixReader(text, i).read();
+    if (text[i] == '[' && follows_matrix_key(text, i, keys_))
+      flow = FlowMatrixReader(text, i).read();
     if (!flow) {
       ++i;
       continue;

@@ -126,7 +126,8 @@ Model ParametricModel::instantiate(const std::vector<double>& values) const {
 ParametricModel parse_parametric_model(const std::string& text, const std::string& source,
                                        const std::filesystem::path& base_folder) {
   auto impl = std::make_shared<ParametricModel::Implementation>(source);
-  detail::PackedMatrices packed;  // the numeric matrices, read without yaml-cpp's scanner
+  // The numeric matrices, read without yaml-cpp's scanner.
+  detail::PackedMatrices packed(detail::packable_matrix_keys());
   impl->base = detail::read_model(detail::parse_yaml(text, source, &packed), source, base_folder,
                                   impl->expressions, &packed);
   ParametricModel model;

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,11 @@ namespace {
 using floquet::detail::PackedMatrices;
 using floquet::detail::YamlReader;
 using floquet::testing::examples_dir;
+
+// The keys the model reader hands to PackedMatrices.
+std::set<std::string, std::less<>> model_matrix_keys() {
+  return {"constant", "cos", "sin"};
+}
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -64,7 +70,7 @@ int expect_same_document(const YAML::Node& original, const YAML::Node& packed,
 
 // Packs `text`, checks the documents agree and returns how many matrices were packed.
 int packed_count(const std::string& text) {
-  PackedMatrices kept;
+  PackedMatrices kept(model_matrix_keys());
   const std::string packed_text = kept.pack(text);
   const int met = expect_same_document(YAML::Load(text), YAML::Load(packed_text), kept, "root");
   EXPECT_EQ(met, static_cast<int>(kept.size())) << packed_text;
@@ -127,7 +133,7 @@ TEST(PackedMatrices, WhatTheReaderWouldRejectOrReadOtherwiseStaysInTheText) {
       "constant: !floquet-packed 0\ncos: [[1, 2]]\n"};  // the tag in the text: nothing packed
   for (const std::string& text : unpacked) {
     SCOPED_TRACE(text);
-    PackedMatrices kept;
+    PackedMatrices kept(model_matrix_keys());
     EXPECT_EQ(kept.pack(text), text);
     EXPECT_EQ(kept.size(), 0u);
   }

@@ -8,7 +8,6 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -22,6 +21,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/input_limits.hpp"
 #include "floquet/internal/packed_matrices.hpp"
+#include "floquet/internal/plain_number.hpp"
 #include "floquet/matrix_market.hpp"
 
 namespace floquet::detail {
@@ -81,18 +81,12 @@ class YamlReader {
     const std::string& s = node.Scalar();
     if (node.Tag() == "!")
       fail(node, field, "expected a number, got the quoted string \"" + s + "\"");
-    std::string t = s;
-    if (!t.empty() && t[0] == '+') t.erase(0, 1);
-    static const std::set<std::string> specials{".inf",  ".Inf", ".INF", "-.inf", "-.Inf",
-                                                "-.INF", ".nan", ".NaN", ".NAN"};
-    if (specials.count(t)) fail(node, field, "must be finite, got " + s);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (ec == std::errc::result_out_of_range) fail(node, field, "number out of range: " + s);
-    if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-      fail(node, field, "expected a number, got '" + s + "'");
-    if (!std::isfinite(value)) fail(node, field, "must be finite, got " + s);
-    return value;
+    if (is_yaml_special_float(s)) fail(node, field, "must be finite, got " + s);
+    const PlainNumber n = read_plain_number(s);
+    if (n.error == std::errc::result_out_of_range) fail(node, field, "number out of range: " + s);
+    if (!n.ok()) fail(node, field, "expected a number, got '" + s + "'");
+    if (!std::isfinite(n.value)) fail(node, field, "must be finite, got " + s);
+    return n.value;
   }
 
   int integer(const YAML::Node& node, const std::string& field) const {

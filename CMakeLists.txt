@@ -75,6 +75,12 @@ find_package(muparser REQUIRED)
 find_package(MPI COMPONENTS C QUIET)
 option(FLOQUET_WITH_MPI "Build MPI support into 'floquet chart'" ${MPI_C_FOUND})
 
+# Plugins (the LAPACK routines of the command-line programs, MPI) are found relative to the
+# program: build/lib/floquet/ beside build/bin/, PREFIX/lib/floquet/ when installed.
+file(RELATIVE_PATH FLOQUET_PLUGIN_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/floquet)
+cmake_path(ABSOLUTE_PATH FLOQUET_PLUGIN_DIR_FROM_BIN BASE_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+  NORMALIZE OUTPUT_VARIABLE FLOQUET_BUILD_PLUGIN_DIR)
+
 add_subdirectory(lib)
 add_subdirectory(periodic)
 add_subdirectory(vehicle)

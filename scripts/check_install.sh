@@ -17,7 +17,7 @@ prefix=$work/prefix
 fail() { echo "check_install: FAILED: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (see above)"
-for f in bin/floquet bin/aqua lib/libfloquet_periodic.a lib/cmake/floquet/floquetConfig.cmake \
+for f in bin/floquet bin/aqua lib/floquet/floquet_lapack.so lib/libfloquet_periodic.a lib/cmake/floquet/floquetConfig.cmake \
   lib/cmake/floquet/floquetConfigVersion.cmake lib/cmake/floquet/floquetTargets.cmake \
   include/floquet/exponents.hpp include/floquet/linalg/expm.hpp include/aqua/params.hpp \
   share/floquet/plot/plot_multipliers.py; do
@@ -52,6 +52,12 @@ model=examples/models/markus-yamabe.yaml
 check_markus_yamabe "$("$work/consumer/model_exponents" "$model")" "consumer model_exponents"
 mass=$("$work/consumer/vehicle_mass") || fail "consumer vehicle_mass"
 echo "consumer vehicle_mass: $mass kg"
+
+# The installed program's LAPACK routines are in PREFIX/lib/floquet/floquet_lapack.so, opened on
+# first use (docs/packaging.md, "Start-up"): this run needs them (the periodic Schur form).
+check_markus_yamabe "$("$prefix/bin/floquet" exponents "$model" --json | /usr/bin/python3 -c '
+import json, sys
+for z in json.load(sys.stdin)["exponents"]: print(*z)')" "installed floquet"
 
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   "$prefix/bin/floquet" exponents "$model" --plot "$work/multipliers.png" >/dev/null ||

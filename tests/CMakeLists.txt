@@ -189,11 +189,14 @@ set_tests_properties(PlotScripts.SyntheticChartsAndBadInput CheckMathieuChart.Se
   PROPERTIES LABELS "cli;slow" TIMEOUT 300)
 floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 
-# Issue 16 item 14: the programs load one BLAS/LAPACK library and no Open MPI at start.
-add_test(NAME Startup.OneBlasAndNoMpiLoaded
+# Issue 16 item 14: the programs load no BLAS/LAPACK and no Open MPI at start; the LAPACK plugin is
+# opened when a run first needs it, and a program without it fails with one clear line.
+add_test(NAME Startup.LapackLoadedOnFirstUse
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_loaded_libraries.py
+    --plugin $<TARGET_FILE:floquet_lapack>
+    --model ${PROJECT_SOURCE_DIR}/examples/models/markus-yamabe.yaml
     $<TARGET_FILE:floquet> $<TARGET_FILE:aqua>)
-set_tests_properties(Startup.OneBlasAndNoMpiLoaded PROPERTIES LABELS cli)
+set_tests_properties(Startup.LapackLoadedOnFirstUse PROPERTIES LABELS cli)
 
 # The Python module's pytest suite (tests/python/), on the build tree's module, when it is built.
 if(TARGET floquet_python)

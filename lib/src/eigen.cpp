@@ -1,12 +1,11 @@
 #include "floquet/linalg/eigen.hpp"
 
-#include <lapacke.h>
-
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "floquet/linalg/errors.hpp"
+#include "lapack_api.hpp"
 
 namespace floquet::linalg {
 namespace {
@@ -44,20 +43,20 @@ Eigen::MatrixXcd expand_real_eigenvectors(const Eigen::MatrixXd& vr, const Eigen
 
 EigenDecomposition eigen_decomposition(const Eigen::MatrixXd& A) {
   require_square_finite(A, "eigen_decomposition");
-  const lapack_int n = static_cast<lapack_int>(A.rows());
+  const int n = static_cast<int>(A.rows());
   EigenDecomposition result;
   if (n == 0) return result;
   Eigen::MatrixXd a = A;
   Eigen::VectorXd wr(n), wi(n);
   Eigen::MatrixXd vr(n, n);
   double vl_dummy = 0.0;
-  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a.data(), n, wr.data(),
-                                        wi.data(), &vl_dummy, 1, vr.data(), n);
+  const int info = detail::lapack_api().dgeev('N', 'V', n, a.data(), n, wr.data(), wi.data(),
+                                              &vl_dummy, 1, vr.data(), n);
   if (info != 0)
     throw LinalgError("eigen_decomposition: LAPACK dgeev failed (info = " + std::to_string(info) +
                       ")");
   result.values.resize(n);
-  for (lapack_int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i)
     result.values[i] = {wr[i], wi[i]};
   result.vectors = expand_real_eigenvectors(vr, wi);
   const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(result.vectors);
@@ -69,36 +68,35 @@ EigenDecomposition eigen_decomposition(const Eigen::MatrixXd& A) {
 
 Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& A) {
   require_square_finite(A, "eigenvalues");
-  const lapack_int n = static_cast<lapack_int>(A.rows());
+  const int n = static_cast<int>(A.rows());
   Eigen::VectorXcd values(n);
   if (n == 0) return values;
   Eigen::MatrixXd a = A;
   Eigen::VectorXd wr(n), wi(n);
   double dummy = 0.0;
-  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, a.data(), n, wr.data(),
-                                        wi.data(), &dummy, 1, &dummy, 1);
+  const int info = detail::lapack_api().dgeev('N', 'N', n, a.data(), n, wr.data(), wi.data(),
+                                              &dummy, 1, &dummy, 1);
   if (info != 0)
     throw LinalgError("eigenvalues: LAPACK dgeev failed (info = " + std::to_string(info) + ")");
-  for (lapack_int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i)
     values[i] = {wr[i], wi[i]};
   return values;
 }
 
 RealSchur real_schur(const Eigen::MatrixXd& A) {
   require_square_finite(A, "real_schur");
-  const lapack_int n = static_cast<lapack_int>(A.rows());
+  const int n = static_cast<int>(A.rows());
   RealSchur result;
   result.T = A;
   result.Z.resize(n, n);
   result.values.resize(n);
   if (n == 0) return result;
   Eigen::VectorXd wr(n), wi(n);
-  lapack_int sdim = 0;
-  const lapack_int info = LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, n, result.T.data(), n,
-                                        &sdim, wr.data(), wi.data(), result.Z.data(), n);
+  const int info = detail::lapack_api().dgees('V', n, result.T.data(), n, wr.data(), wi.data(),
+                                              result.Z.data(), n);
   if (info != 0)
     throw LinalgError("real_schur: LAPACK dgees failed (info = " + std::to_string(info) + ")");
-  for (lapack_int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i)
     result.values[i] = {wr[i], wi[i]};
   return result;
 }

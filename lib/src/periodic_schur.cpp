@@ -10,7 +10,7 @@
 
 #include "floquet/constants.hpp"
 #include "floquet/linalg/errors.hpp"
-#include "slicot.hpp"
+#include "lapack_api.hpp"
 
 namespace floquet::linalg {
 namespace {
@@ -94,14 +94,15 @@ void hessenberg_reduction(PeriodicSchurWork& w) {
   std::vector<double> tau(static_cast<std::size_t>(ldtau) * P, 0.0);
   std::vector<double> dwork(static_cast<std::size_t>(std::max(N, N + P)) + 16);
   int info = 0;
-  mb03vd_(&N, &P, &ilo, &ihi, w.a.data(), &N, &N, tau.data(), &ldtau, dwork.data(), &info);
+  detail::lapack_api().mb03vd(&N, &P, &ilo, &ihi, w.a.data(), &N, &N, tau.data(), &ldtau,
+                              dwork.data(), &info);
   if (info != 0)
     throw LinalgError("periodic_schur: SLICOT MB03VD failed (info = " + std::to_string(info) + ")");
   if (w.with_factors) {
     w.z = w.a;  // MB03VY builds Q_j from the reflectors left below the diagonals
     const int ldwork = static_cast<int>(dwork.size());
-    mb03vy_(&N, &P, &ilo, &ihi, w.z.data(), &N, &N, tau.data(), &ldtau, dwork.data(), &ldwork,
-            &info);
+    detail::lapack_api().mb03vy(&N, &P, &ilo, &ihi, w.z.data(), &N, &N, tau.data(), &ldtau,
+                                dwork.data(), &ldwork, &info);
     if (info != 0)
       throw LinalgError("periodic_schur: SLICOT MB03VY failed (info = " + std::to_string(info) +
                         ")");
@@ -129,10 +130,10 @@ void periodic_qz(PeriodicSchurWork& w) {
   const int ldz = w.with_factors ? N : 1;
   int info = 0;
   const char job = 'S', defl = 'C', compz = w.with_factors ? 'U' : 'N';
-  mb03bd_(&job, &defl, &compz, qind.data(), &P, &N, &hessenberg_index, &ilo, &ihi, signature.data(),
-          w.a.data(), &N, &N, w.z.data(), &ldz, &ldz, w.alphar.data(), w.alphai.data(),
-          w.beta.data(), w.scal.data(), iwork.data(), &liwork, qz_work.data(), &ldwork, &w.iwarn,
-          &info, 1, 1, 1);
+  detail::lapack_api().mb03bd(
+      &job, &defl, &compz, qind.data(), &P, &N, &hessenberg_index, &ilo, &ihi, signature.data(),
+      w.a.data(), &N, &N, w.z.data(), &ldz, &ldz, w.alphar.data(), w.alphai.data(), w.beta.data(),
+      w.scal.data(), iwork.data(), &liwork, qz_work.data(), &ldwork, &w.iwarn, &info, 1, 1, 1);
   if (info > 0)
     throw LinalgError("periodic_schur: SLICOT MB03BD (periodic QZ) did not converge (" +
                       std::to_string(info) + " of " + std::to_string(N) +

@@ -1,42 +1,109 @@
 #!/usr/bin/python3
-"""The shared libraries a program loads at start (ldd), against issue 16 item 14: one BLAS/LAPACK
-object only (Debian's OpenBLAS is libopenblas.so.0; the generic libblas.so.3, liblapack.so.3 and
-libtmglib.so.3 beside it meant three copies of the symbol tables to relocate at every start) and no
-Open MPI (it is a plugin loaded under mpirun only).
+"""What the programs load, against issue 16 item 14 (docs/packaging.md, "Start-up"):
 
-    check_loaded_libraries.py PROGRAM...
+- at start (ldd): no BLAS/LAPACK library and no Fortran runtime (the LAPACK routines are in the
+  plugin floquet_lapack.so, opened on first use), no Open MPI (a plugin loaded under mpirun only);
+- the plugin itself: at most one BLAS/LAPACK library (none when OpenBLAS is linked into it);
+- at run time (LD_DEBUG=files): `--help` opens no plugin; a model whose exponents need the periodic
+  Schur form opens the LAPACK plugin once and succeeds;
+- a program copied away from its plugin fails on such a model with one line naming the plugin,
+  exit 1, and nothing on stdout.
 
-Prints what each program loads and exits 1 naming the offending libraries."""
+    check_loaded_libraries.py --plugin PLUGIN --model MODEL FLOQUET AQUA
+
+Prints what it found and exits 1 naming each failed check."""
+import argparse
+import os
+import pathlib
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 BLAS_LAPACK = re.compile(r"^lib(open)?blas|^liblapack|^libtmglib|^libmkl|^libblis|^libatlas")
-FORBIDDEN = re.compile(r"^libmpi|^libopen-rte|^libopen-pal")
+FORTRAN = re.compile(r"^libgfortran|^libquadmath")
+MPI = re.compile(r"^libmpi|^libopen-rte|^libopen-pal")
+PLUGIN_NAME = "floquet_lapack.so"
 
 
-def loaded(program):
-    text = subprocess.run(["ldd", program], check=True, capture_output=True, text=True).stdout
+def loaded(binary):
+    text = subprocess.run(["ldd", binary], check=True, capture_output=True, text=True).stdout
     return [line.split()[0] for line in text.splitlines() if "=>" in line]
 
 
+def opened_at_run_time(command):
+    """(exit code, stdout, the files the dynamic loader opened after start)."""
+    env = dict(os.environ, LD_DEBUG="files")
+    run = subprocess.run(command, capture_output=True, text=True, env=env)
+    opened = re.findall(r"file=(\S+) \[\d+\];\s+dynamically loaded by", run.stderr)
+    return run.returncode, run.stdout, opened
+
+
+class Checks:
+    def __init__(self):
+        self.failures = []
+
+    def expect(self, ok, what):
+        print(f"  {'ok' if ok else 'FAILED'}: {what}")
+        if not ok:
+            self.failures.append(what)
+
+
+def check_start(checks, program):
+    names = loaded(program)
+    print(f"{program}: {len(names)} libraries at start")
+    for pattern, what in ((BLAS_LAPACK, "BLAS/LAPACK"), (FORTRAN, "Fortran runtime"), (MPI, "MPI")):
+        found = [n for n in names if pattern.search(n)]
+        checks.expect(not found, f"no {what} library at start ({', '.join(found) or 'none'})")
+    code, _, opened = opened_at_run_time([program, "--help"])
+    checks.expect(code == 0 and not opened, f"--help opens no plugin ({', '.join(opened) or 'none'})")
+
+
+def check_plugin(checks, plugin):
+    names = loaded(plugin)
+    blas = [n for n in names if BLAS_LAPACK.search(n)]
+    print(f"{plugin}: {len(names)} libraries; BLAS/LAPACK: {', '.join(blas) or 'linked in'}")
+    checks.expect(len(blas) <= 1, "the plugin loads at most one BLAS/LAPACK library")
+
+
+def check_lazy_load(checks, floquet, model):
+    code, out, opened = opened_at_run_time([floquet, "exponents", model, "--json"])
+    plugins = [f for f in opened if f.endswith(PLUGIN_NAME)]
+    checks.expect(code == 0 and '"exponents"' in out, f"floquet exponents {model} succeeds")
+    checks.expect(len(plugins) == 1, f"the run opens the LAPACK plugin once ({len(plugins)})")
+
+
+def check_missing_plugin(checks, floquet, model):
+    with tempfile.TemporaryDirectory() as folder:
+        lone = pathlib.Path(folder) / "bin" / "floquet"
+        lone.parent.mkdir()
+        shutil.copy2(floquet, lone)
+        run = subprocess.run([str(lone), "exponents", model], capture_output=True, text=True)
+        lines = run.stderr.splitlines()
+        print(f"without its plugin: exit {run.returncode}, stderr {lines}")
+        checks.expect(run.returncode == 1, "exit 1 without the plugin")
+        checks.expect(run.stdout == "", "no output without the plugin")
+        checks.expect(len(lines) == 1 and lines[0].startswith("floquet: error: incomplete installation")
+                      and PLUGIN_NAME in lines[0], "one line naming the plugin")
+
+
 def main():
-    failed = False
-    for program in sys.argv[1:]:
-        names = loaded(program)
-        blas = [n for n in names if BLAS_LAPACK.search(n)]
-        forbidden = [n for n in names if FORBIDDEN.search(n)]
-        print(f"{program}: {len(names)} libraries; BLAS/LAPACK: {', '.join(blas) or 'none'}")
-        if len(blas) > 1:
-            print(f"  FAILED: {len(blas)} BLAS/LAPACK libraries loaded, expected one", file=sys.stderr)
-            failed = True
-        if forbidden:
-            print(f"  FAILED: loads {', '.join(forbidden)} at every start", file=sys.stderr)
-            failed = True
-    if not sys.argv[1:]:
-        print("usage: check_loaded_libraries.py PROGRAM...", file=sys.stderr)
-        return 2
-    return 1 if failed else 0
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--model", required=True, help="a model whose exponents need LAPACK")
+    parser.add_argument("floquet")
+    parser.add_argument("aqua")
+    args = parser.parse_args()
+    checks = Checks()
+    for program in (args.floquet, args.aqua):
+        check_start(checks, program)
+    check_plugin(checks, args.plugin)
+    check_lazy_load(checks, args.floquet, args.model)
+    check_missing_plugin(checks, args.floquet, args.model)
+    for failure in checks.failures:
+        print(f"check_loaded_libraries: FAILED: {failure}", file=sys.stderr)
+    return 1 if checks.failures else 0
 
 
 if __name__ == "__main__":

@@ -4,4 +4,6 @@ add_executable(aqua main.cpp common.cpp simulate_command.cpp trajectory_sidecar.
   control_command.cpp compare_command.cpp control_run.cpp controller_choice.cpp)
 floquet_precompile_headers(aqua CLI)
 target_include_directories(aqua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aqua PRIVATE floquet::vehicle floquet_cli_common CLI11::CLI11 floquet_warnings)
+target_link_libraries(aqua PRIVATE floquet::vehicle floquet_lapack_on_demand floquet_cli_common
+  CLI11::CLI11 floquet_warnings)
+add_dependencies(aqua floquet_lapack)

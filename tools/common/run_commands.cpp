@@ -66,6 +66,9 @@ int run_commands(CLI::App& app, int argc, char** argv,
     // The periodic layer translates kernel errors; this is the last line of defence.
     std::cerr << program << ": error: numerical failure: " << one_line(e.what()) << "\n";
     return 1;
+  } catch (const linalg::MissingComponent& e) {
+    std::cerr << program << ": error: incomplete installation: " << one_line(e.what()) << "\n";
+    return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << program << ": error: out of memory\n";
     return 1;

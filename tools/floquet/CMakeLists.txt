@@ -3,22 +3,20 @@ add_executable(floquet main.cpp exponents_command.cpp factors_command.cpp place_
   lqr_command.cpp lyapunov_command.cpp h2norm_command.cpp riccati_problem.cpp)
 floquet_precompile_headers(floquet CLI)
 target_include_directories(floquet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(floquet PRIVATE floquet::periodic floquet_cli_common CLI11::CLI11 floquet_warnings)
+target_link_libraries(floquet PRIVATE floquet::periodic floquet_lapack_on_demand floquet_cli_common
+  CLI11::CLI11 floquet_warnings)
+add_dependencies(floquet floquet_lapack)
 # MPI (mpirun -np K floquet chart …) lives in the plugin floquet_mpi.so, loaded by
 # distributed_chart.cpp only under mpirun, so that no other run loads Open MPI (mpi_api.hpp). It is
-# found relative to the program: build/lib/floquet/ next to build/bin/, PREFIX/lib/floquet/ when
-# installed.
+# found relative to the program, as the LAPACK plugin (lib/CMakeLists.txt).
 if(FLOQUET_WITH_MPI)
-  file(RELATIVE_PATH plugin_dir_from_bin /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/floquet)
-  cmake_path(ABSOLUTE_PATH plugin_dir_from_bin BASE_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-    NORMALIZE OUTPUT_VARIABLE build_plugin_dir)
   add_library(floquet_mpi MODULE mpi_plugin.cpp)
-  set_target_properties(floquet_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${build_plugin_dir}
+  set_target_properties(floquet_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${FLOQUET_BUILD_PLUGIN_DIR}
     CXX_VISIBILITY_PRESET hidden)
   target_link_libraries(floquet_mpi PRIVATE MPI::MPI_C floquet_warnings)
   target_link_libraries(floquet PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(floquet floquet_mpi)
   set_source_files_properties(distributed_chart.cpp PROPERTIES COMPILE_DEFINITIONS
-    "FLOQUET_WITH_MPI;FLOQUET_MPI_PLUGIN_FROM_BIN=\"${plugin_dir_from_bin}/floquet_mpi.so\"")
+    "FLOQUET_WITH_MPI;FLOQUET_MPI_PLUGIN_FROM_BIN=\"${FLOQUET_PLUGIN_DIR_FROM_BIN}/floquet_mpi.so\"")
   install(TARGETS floquet_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
 endif()

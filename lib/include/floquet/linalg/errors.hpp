@@ -19,4 +19,12 @@ class NoRealLogarithm : public LinalgError {
   explicit NoRealLogarithm(const std::string& what) : LinalgError(what) {}
 };
 
+// A part of the installation a kernel needs could not be loaded (the LAPACK plugin of the
+// command-line programs, lib/src/lapack_on_demand.cpp): neither the input's fault nor a numerical
+// one. The message names the file and the loader's reason.
+class MissingComponent : public std::runtime_error {
+ public:
+  explicit MissingComponent(const std::string& what) : std::runtime_error(what) {}
+};
+
 }  // namespace floquet::linalg

@@ -1,0 +1,46 @@
+// lapack_api() for the command-line programs: the table of the plugin floquet_lapack.so, loaded on
+// the first call, so that a run that needs no LAPACK routine (most small models: their
+// eigenvalues come from Eigen) never loads and relocates OpenBLAS. The plugin is found relative to
+// the program, FLOQUET_LAPACK_PLUGIN_FROM_BIN (build/lib/floquet/ beside build/bin/,
+// PREFIX/lib/floquet/ when installed). See lapack_api.hpp.
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <string>
+
+#include "floquet/linalg/errors.hpp"
+#include "lapack_api.hpp"
+
+namespace floquet::linalg::detail {
+namespace {
+
+const LapackApi& load_lapack_plugin() {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path program = fs::read_symlink("/proc/self/exe", error);
+  const fs::path plugin =
+      (program.parent_path() / FLOQUET_LAPACK_PLUGIN_FROM_BIN).lexically_normal();
+  // RTLD_LOCAL: nothing else in the program may bind to the plugin's copy of LAPACK.
+  void* handle = error ? nullptr : ::dlopen(plugin.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr)  // dlerror() names the file
+    throw MissingComponent(
+        "cannot load the LAPACK plugin: " +
+        (error ? plugin.string() + ": " + error.message() : std::string(::dlerror())));
+  using Entry = const LapackApi* (*)();
+  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "floquet_lapack_api_v1"));
+  if (entry == nullptr)
+    throw MissingComponent("cannot load the LAPACK plugin: " + plugin.string() +
+                           ": not a floquet LAPACK plugin of this version");
+  return *entry();
+}
+
+}  // namespace
+
+// A failed load is not cached: the exception propagates from the static's initializer, so the
+// next call tries again (and fails with the same message).
+const LapackApi& lapack_api() {
+  static const LapackApi& routines = load_lapack_plugin();
+  return routines;
+}
+
+}  // namespace floquet::linalg::detail

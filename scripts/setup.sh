@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev liblapacke-dev libopenblas-dev libslicot-dev gfortran
+  libeigen3-dev liblapacke-dev libopenblas-dev libopenblas-pthread-dev libslicot-dev gfortran
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
   libboost-dev libmuparser-dev python3-scipy python3-matplotlib
   libopenmpi-dev openmpi-bin

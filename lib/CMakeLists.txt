@@ -6,6 +6,7 @@ add_library(floquet_linalg
   src/gauss_legendre.cpp
   src/lapack_routines.cpp
   src/lapack_linked.cpp
+  src/product.cpp
 )
 add_library(floquet::linalg ALIAS floquet_linalg)
 floquet_precompile_headers(floquet_linalg)

@@ -41,7 +41,8 @@ add_executable(test_linalg
   lib/test_logm.cpp
   lib/test_eigen.cpp
   lib/test_periodic_schur.cpp
-  lib/test_gauss_legendre.cpp)
+  lib/test_gauss_legendre.cpp
+  lib/test_product.cpp)
 target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
 floquet_add_gtests(test_linalg unit)
 floquet_precompile_headers(test_linalg TESTS)

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "floquet/linalg/errors.hpp"
+#include "floquet/linalg/product.hpp"
+#include "lapack_api.hpp"
 
 namespace floquet::linalg {
 
@@ -51,12 +56,31 @@ void odd_even_parts(const Matrix& A, const double* b, int m, BasicExpmWorkspace<
       w.T.noalias() += b[2 * k + 1] * *powers[k];
       w.V.noalias() += b[2 * k] * *powers[k];
     } else {  // k = 4 (m = 9): A8 = A4²
-      w.U.noalias() = w.A4 * w.A4;
+      multiply_into(w.A4, w.A4, w.U);
       w.T.noalias() += b[9] * w.U;
       w.V.noalias() += b[8] * w.U;
     }
   }
-  w.U.noalias() = A * w.T;
+  multiply_into(A, w.T, w.U);
+}
+
+// result = (V − U)⁻¹ (V + U), with T = V − U on entry (overwritten): LAPACK's dgesv (OpenBLAS,
+// blocked) for large n as the products (floquet/linalg/product.hpp), Eigen's LU below.
+void solve_pade_system(BasicExpmWorkspace<Eigen::MatrixXd>& w, Eigen::MatrixXd& result) {
+  const int n = static_cast<int>(w.T.rows());
+  if (static_cast<double>(n) * n * n < blas_product_threshold || !detail::blas_products_allowed()) {
+    w.lu.compute(w.T);
+    w.T = w.V + w.U;
+    result = w.lu.solve(w.T);
+    return;
+  }
+  result = w.V + w.U;
+  w.pivots.resize(n);
+  const int info =
+      detail::lapack_api().dgesv(n, n, w.T.data(), n, w.pivots.data(), result.data(), n);
+  if (info != 0)  // q_m(A) is nonsingular for the norms each degree is used at (Higham 2005)
+    throw LinalgError(
+        "expm: LAPACK dgesv failed on the Padé denominator (info = " + std::to_string(info) + ")");
 }
 
 // expm_into() for any Eigen matrix type.
@@ -73,7 +97,7 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
   if (!std::isfinite(norm)) throw std::invalid_argument("expm: matrix has non-finite entries");
 
   const Matrix* A = &A_in;
-  w.A2.noalias() = A_in * A_in;
+  multiply_into(A_in, A_in, w.A2);
   if (norm <= theta9) {
     const double* b = nullptr;
     if (norm <= theta3) {
@@ -85,8 +109,8 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
     } else {
       info.pade_degree = 9, b = b9;
     }
-    if (info.pade_degree >= 5) w.A4.noalias() = w.A2 * w.A2;
-    if (info.pade_degree >= 7) w.A6.noalias() = w.A4 * w.A2;
+    if (info.pade_degree >= 5) multiply_into(w.A2, w.A2, w.A4);
+    if (info.pade_degree >= 7) multiply_into(w.A4, w.A2, w.A6);
     odd_even_parts(*A, b, info.pade_degree, w);
   } else {
     info.pade_degree = 13;
@@ -97,16 +121,16 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
       w.A2 *= std::ldexp(1.0, -2 * info.squarings);
       A = &result;
     }
-    w.A4.noalias() = w.A2 * w.A2;
-    w.A6.noalias() = w.A4 * w.A2;
+    multiply_into(w.A2, w.A2, w.A4);
+    multiply_into(w.A4, w.A2, w.A6);
     const double* b = b13;
     w.T = b[13] * w.A6 + b[11] * w.A4 + b[9] * w.A2;
-    w.U.noalias() = w.A6 * w.T;
+    multiply_into(w.A6, w.T, w.U);
     w.U += b[7] * w.A6 + b[5] * w.A4 + b[3] * w.A2;
     w.U.diagonal().array() += b[1];
-    w.T.noalias() = *A * w.U;  // T = U13 (odd part)
+    multiply_into(*A, w.U, w.T);  // T = U13 (odd part)
     w.V = b[12] * w.A6 + b[10] * w.A4 + b[8] * w.A2;
-    w.U.noalias() = w.A6 * w.V;
+    multiply_into(w.A6, w.V, w.U);
     w.U += b[6] * w.A6 + b[4] * w.A4 + b[2] * w.A2;
     w.U.diagonal().array() += b[0];
     w.V.swap(w.U);  // V = V13
@@ -117,15 +141,13 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
   // generic triangular solves cost more than the rest of the exponential.
   w.T = w.V - w.U;
   if constexpr (Matrix::RowsAtCompileTime == Eigen::Dynamic) {
-    w.lu.compute(w.T);
-    w.T = w.V + w.U;
     result.resize(n, n);
-    result = w.lu.solve(w.T);
+    solve_pade_system(w, result);
   } else {
     result.noalias() = w.T.inverse() * (w.V + w.U);
   }
   for (int k = 0; k < info.squarings; ++k) {
-    w.T.noalias() = result * result;
+    multiply_into(result, result, w.T);
     result.swap(w.T);
   }
   return info;

@@ -22,6 +22,12 @@ struct LapackApi {
                double* vl, int ldvl, double* vr, int ldvr);
   // dgees without eigenvalue ordering: a = Z T Zᵀ, T quasi-triangular (overwrites a), Z in vs.
   int (*dgees)(char jobvs, int n, double* a, int lda, double* wr, double* wi, double* vs, int ldvs);
+  // C = alpha A B + beta C, no transposes (BLAS dgemm; m×k times k×n, leading dimensions lda,
+  // ldb, ldc).
+  void (*dgemm)(int m, int n, int k, double alpha, const double* a, int lda, const double* b,
+                int ldb, double beta, double* c, int ldc);
+  // dgesv: solves a x = b in place (b ← x, a ← its LU factors, ipiv the pivots).
+  int (*dgesv)(int n, int nrhs, double* a, int lda, int* ipiv, double* b, int ldb);
   // SLICOT MB03VD (periodic Hessenberg), MB03VY (its orthogonal factors), MB03BD (periodic QZ),
   // with the Fortran interfaces of lib/src/slicot.hpp.
   void (*mb03vd)(const int* n, const int* p, const int* ilo, const int* ihi, double* a,
@@ -42,6 +48,13 @@ struct LapackApi {
 // The routines of this program (see above). Throws linalg::MissingComponent when the plugin cannot
 // be loaded.
 const LapackApi& lapack_api();
+
+// Whether the products and the Padé solve of the stepping loops may go to OpenBLAS
+// (floquet/linalg/product.hpp): not when the address space is limited (ulimit -v). OpenBLAS then
+// may not get its 128 MB work buffers, and its allocator retries forever instead of failing: a
+// run that should end "out of memory" would hang (its worker thread loops, and the exit waits for
+// it). Eigen's products fail cleanly. Decided once per process, without loading the plugin.
+bool blas_products_allowed();
 
 // The table of the routines linked into the calling object (lapack_routines.cpp): what
 // lapack_linked.cpp returns and what the plugin hands out.

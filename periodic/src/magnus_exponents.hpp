@@ -11,6 +11,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
 #include "floquet/linalg/expm.hpp"
+#include "floquet/linalg/product.hpp"
 #include "floquet/step_rules.hpp"
 #include "kernel_boundary.hpp"
 
@@ -34,18 +35,18 @@ inline std::vector<double> magnus_node_offsets(StepRule rule) {
   }
 }
 
-// target += scale · (X Y − Y X)
+// target += scale · (X Y − Y X) (products through linalg::multiply_into: OpenBLAS for large ones)
 template <class Matrix>
 void add_commutator(Matrix& target, double scale, const Matrix& X, const Matrix& Y) {
-  target.noalias() += scale * (X * Y);
-  target.noalias() -= scale * (Y * X);
+  linalg::multiply_into(X, Y, target, scale, 1.0);
+  linalg::multiply_into(Y, X, target, -scale, 1.0);
 }
 
 // target = scale · (X Y − Y X)
 template <class Matrix>
 void set_commutator(Matrix& target, double scale, const Matrix& X, const Matrix& Y) {
-  target.noalias() = scale * (X * Y);
-  target.noalias() -= scale * (Y * X);
+  linalg::multiply_into(X, Y, target, scale, 0.0);
+  linalg::multiply_into(Y, X, target, -scale, 1.0);
 }
 
 // Ω = h A(t0 + h/2), with s[0] = A at the midpoint.

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "floquet/errors.hpp"
+#include "floquet/linalg/product.hpp"
 #include "floquet/status.hpp"
 
 namespace floquet {
@@ -98,7 +99,7 @@ class FactorGrouping {
   // Appends the next factor in time order (it acts after the previous ones).
   void add(const Eigen::MatrixXd& H, double log_norm) {
     if (product_.size() != 0 && used_ + log_norm <= budget_) {
-      next_.noalias() = H * product_;
+      linalg::multiply_into(H, product_, next_);
       product_.swap(next_);
       used_ += log_norm;
     } else {

@@ -52,25 +52,27 @@ TEST(Expm, NilpotentJordanBlockIsFiniteSeries) {
 }
 
 TEST(Expm, EveryPadeDegreeAgreesWithAnIndependentImplementation) {
-  // Norms that select degrees 3, 5, 7, 9 and 13 (with and without scaling); Eigen's
-  // MatrixFunctions module is the independent reference.
+  // Norms that select degrees 3, 5, 7, 9 and 13 (with and without scaling), at n = 7 (Eigen's
+  // products and LU) and n = 40 (OpenBLAS's dgemm and LAPACK's dgesv, linalg/product.hpp);
+  // Eigen's MatrixFunctions module is the independent reference.
   std::mt19937 rng(2024);
   std::normal_distribution<double> normal(0.0, 1.0);
   floquet::linalg::ExpmWorkspace workspace;
   Eigen::MatrixXd result;
   const std::vector<std::pair<double, int>> cases{{0.01, 3}, {0.2, 5},  {0.9, 7},
                                                   {2.0, 9},  {5.0, 13}, {40.0, 13}};
-  for (const auto& [norm, degree] : cases) {
-    Eigen::MatrixXd A(7, 7);
-    for (Eigen::Index k = 0; k < A.size(); ++k)
-      A.data()[k] = normal(rng);
-    A *= norm / A.cwiseAbs().colwise().sum().maxCoeff();
-    const auto info = floquet::linalg::expm_into(A, result, workspace);
-    EXPECT_EQ(info.pade_degree, degree) << "norm " << norm;
-    EXPECT_EQ(info.squarings > 0, norm > 5.371920351148152) << "norm " << norm;
-    const Eigen::MatrixXd reference = A.exp();
-    EXPECT_LT(relative_error(result, reference), 1e-13) << "norm " << norm;
-  }
+  for (const Eigen::Index n : {7, 40})
+    for (const auto& [norm, degree] : cases) {
+      Eigen::MatrixXd A(n, n);
+      for (Eigen::Index k = 0; k < A.size(); ++k)
+        A.data()[k] = normal(rng);
+      A *= norm / A.cwiseAbs().colwise().sum().maxCoeff();
+      const auto info = floquet::linalg::expm_into(A, result, workspace);
+      EXPECT_EQ(info.pade_degree, degree) << "n " << n << ", norm " << norm;
+      EXPECT_EQ(info.squarings > 0, norm > 5.371920351148152) << "n " << n << ", norm " << norm;
+      const Eigen::MatrixXd reference = A.exp();
+      EXPECT_LT(relative_error(result, reference), 1e-13) << "n " << n << ", norm " << norm;
+    }
 }
 
 // The fixed-size instantiation (N = 2, 3, 4) against the dynamic-size one and Eigen's

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <new>
@@ -45,6 +46,11 @@ int run_commands(CLI::App& app, int argc, char** argv,
                  const std::vector<std::pair<std::string, Action>>& commands,
                  const std::string& program) {
   install_interrupt_cleanup(program.c_str());
+  // OpenBLAS, in the LAPACK plugin the programs open on first use, runs on one thread unless the
+  // user asks otherwise: the stepping loops are parallel over steps already, and OpenBLAS's idle
+  // worker threads would spin beside them on two cores (docs/ARCHITECTURE.md, "Products"). Set
+  // here, before any thread exists, because OpenBLAS reads it when the plugin is loaded.
+  ::setenv("OPENBLAS_NUM_THREADS", "1", /*overwrite=*/0);
   apply_cli_conventions(app, program);
   try {
     app.parse(argc, argv);

@@ -17,6 +17,7 @@ template <class Matrix>
 struct BasicExpmWorkspace {
   Matrix A2, A4, A6, U, V, T;
   Eigen::PartialPivLU<Matrix> lu;
+  Eigen::VectorXi pivots;  // of LAPACK's dgesv, which solves the Padé system from n = 16 on
 };
 using ExpmWorkspace = BasicExpmWorkspace<Eigen::MatrixXd>;
 // Fixed-size scratch (N = 2, 3, 4): small problems skip the heap and the dynamic-size kernels.

@@ -35,6 +35,12 @@ endfunction()
 # Shared fixtures: test_support.hpp (folders, bad-model corpus, exponent distances, temporary
 # folders), lyapunov.hpp and synthetic_lyapunov_models.hpp (systems with known exponents).
 set(FLOQUET_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# The folders the test programs read (examples, the malformed-input corpus), one definition list
+# for every test target.
+set(FLOQUET_TEST_FOLDERS
+  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
+  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
 
 add_executable(test_linalg
   lib/test_expm.cpp
@@ -71,9 +77,7 @@ add_executable(test_periodic
   periodic/test_periodic_lyapunov.cpp)
 target_include_directories(test_periodic PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_periodic PRIVATE floquet::periodic floquet::yaml GTest::gtest_main floquet_warnings)
-target_compile_definitions(test_periodic PRIVATE
-  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
-  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_periodic PRIVATE ${FLOQUET_TEST_FOLDERS})
 floquet_add_gtests(test_periodic unit)
 floquet_precompile_headers(test_periodic TESTS)
 floquet_mark_slow(unit
@@ -89,8 +93,7 @@ target_compile_definitions(test_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
   MAKE_SYNTHETIC_MODELS="$<TARGET_FILE:make_synthetic_models>"
   FLOQUET_CHECK_GAIN_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_gain_table.py"
-  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
-  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ${FLOQUET_TEST_FOLDERS})
 add_dependencies(test_cli floquet make_synthetic_models)
 floquet_add_gtests(test_cli cli)
 floquet_precompile_headers(test_cli TESTS)
@@ -117,8 +120,7 @@ add_executable(test_vehicle
   vehicle/test_floquet_controller.cpp)
 target_link_libraries(test_vehicle PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
 target_include_directories(test_vehicle PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
-target_compile_definitions(test_vehicle PRIVATE
-  AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
+target_compile_definitions(test_vehicle PRIVATE ${FLOQUET_TEST_FOLDERS})
 floquet_add_gtests(test_vehicle unit)
 floquet_precompile_headers(test_vehicle TESTS)
 floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.SimulatedMeanForceMatchesTheCommand
@@ -146,9 +148,7 @@ target_link_libraries(test_aqua_cli PRIVATE floquet::periodic GTest::gtest_main 
   floquet_warnings)
 target_compile_definitions(test_aqua_cli PRIVATE
   AQUA_CLI="$<TARGET_FILE:aqua>"
-  AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle"
-  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
-  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ${FLOQUET_TEST_FOLDERS})
 add_dependencies(test_aqua_cli aqua)
 floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
@@ -169,8 +169,7 @@ target_compile_definitions(test_chart_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
   FLOQUET_MPIRUN="$<$<BOOL:${FLOQUET_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>"
   FLOQUET_CHECK_MATHIEU="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mathieu_chart.py"
-  FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
-  FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ${FLOQUET_TEST_FOLDERS})
 add_dependencies(test_chart_cli floquet)
 floquet_add_gtests(test_chart_cli cli)
 
@@ -256,10 +255,7 @@ if(FLOQUET_SANITIZE_THREAD)
     vehicle/test_paddle_force_map.cpp)
   target_include_directories(test_threads PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
   target_link_libraries(test_threads PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
-  target_compile_definitions(test_threads PRIVATE
-    FLOQUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/models"
-    FLOQUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    AQUA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/vehicle")
+  target_compile_definitions(test_threads PRIVATE ${FLOQUET_TEST_FOLDERS})
   floquet_precompile_headers(test_threads TESTS)
   set(threaded_tests
     Monodromy.FactorsAreIdenticalForAnyThreadCount

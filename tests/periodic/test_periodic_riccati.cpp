@@ -119,46 +119,17 @@ TEST(PeriodicRiccati, JohanssonExampleOfPeriodicMatrixEquations) {
   }
 }
 
-// A random LTI problem of n states and m inputs, mixed by a random orthogonal V and rotated at
-// the rates 1, 2, … (× 2π/period) per 2×2 block.
-struct RandomCase {
-  MatrixXd A, B, Q, R;
-  Rotation rot;
-};
-
-RandomCase random_case(int n, int m, unsigned seed, double period) {
-  std::mt19937 engine(seed);
-  std::normal_distribution<double> normal;
-  auto random = [&](int rows, int cols) {
-    MatrixXd M(rows, cols);
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j)
-        M(i, j) = normal(engine);
-    return M;
-  };
-  RandomCase c;
-  c.A = random(n, n) / std::sqrt(double(n));
-  c.B = random(n, m);
-  const MatrixXd C = random(n, n);
-  c.Q = C.transpose() * C / n + 0.1 * MatrixXd::Identity(n, n);
-  const MatrixXd D = random(m, m);
-  c.R = D.transpose() * D + MatrixXd::Identity(m, m);
-  c.rot.V = Eigen::HouseholderQR<MatrixXd>(random(n, n)).householderQ();
-  for (int j = 0; j < n / 2; ++j)
-    c.rot.rates.push_back(2.0 * kPi / period * (j + 1));
-  return c;
-}
-
 TEST(PeriodicRiccati, RotatedRandomProblemsUpToTwelveStates) {
   const double period = 2.0;
   for (const auto& [n, m] : std::vector<std::pair<int, int>>{{3, 1}, {6, 2}, {9, 3}, {12, 4}}) {
     SCOPED_TRACE(n);
-    const RandomCase c = random_case(n, m, 100u + unsigned(n), period);
+    const auto c = floquet::testing::random_lqr_problem(n, m, 100u + unsigned(n), period);
     const MatrixXd Xref = care(c.A, c.B, c.Q, c.R);
     const MatrixXd closed = c.A - c.B * c.R.inverse() * c.B.transpose() * Xref;
-    const floquet::LqrResult r = floquet::periodic_lqr(rotated(c.A, c.B, c.Q, c.R, c.rot, period));
+    const floquet::LqrResult r =
+        floquet::periodic_lqr(rotated(c.A, c.B, c.Q, c.R, c.rotation, period));
     ASSERT_TRUE(r.converged()) << r.brief_report();
-    EXPECT_LT(solution_error(r.riccati, Xref, c.rot), 1e-8) << r.brief_report();
+    EXPECT_LT(solution_error(r.riccati, Xref, c.rotation), 1e-8) << r.brief_report();
     const std::vector<double> got = sorted_real_parts(r.closed_loop.exponents);
     const std::vector<double> want =
         sorted_real_parts(Eigen::EigenSolver<MatrixXd>(closed).eigenvalues());

@@ -196,8 +196,6 @@ TEST(AquaSimulator, BadRequestsAreInputErrors) {
   EXPECT_THROW(aqua::simulate(p, gait, bad, o), floquet::InputError);
 }
 
-}  // namespace
-
 // Command updates are counted, not accumulated: every one of 30 000 updates of a 3000 s run at a
 // 0.1 s interval happens, at exactly k · 0.1 s (t += 0.1 drifts by more than 1e-9 past about
 // 2300 s, and updates were once skipped from there on).
@@ -257,3 +255,5 @@ TEST(AquaSimulator, ProgressIsReportedAtEveryOutputSampleUpToTheDuration) {
   aqua::simulate(p, aqua::symmetric_gait(p, 0.5, 0.5, all(pi / 2)), {}, o);
   EXPECT_EQ(reported, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
 }
+
+}  // namespace

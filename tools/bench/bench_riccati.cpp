@@ -80,27 +80,13 @@ Case johansson() {
 }
 
 Case random_case(int n, int m, unsigned seed) {
-  std::mt19937 engine(seed);
-  std::normal_distribution<double> normal;
-  auto random = [&](int rows, int cols) {
-    MatrixXd M(rows, cols);
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j)
-        M(i, j) = normal(engine);
-    return M;
-  };
+  const auto problem = floquet::testing::random_lqr_problem(n, m, seed, 2.0);
   Case c;
   c.name = "random rotated LTI, seed " + std::to_string(seed);
   c.period = 2.0;
-  c.A = random(n, n) / std::sqrt(double(n));
-  c.B = random(n, m);
-  const MatrixXd C = random(n, n);
-  c.Q = C.transpose() * C / n + 0.1 * MatrixXd::Identity(n, n);
-  const MatrixXd D = random(m, m);
-  c.R = D.transpose() * D + MatrixXd::Identity(m, m);
-  c.V = Eigen::HouseholderQR<MatrixXd>(random(n, n)).householderQ();
-  for (int j = 0; j < n / 2; ++j)
-    c.rates.push_back(2.0 * floquet::pi / c.period * (j + 1));
+  c.A = problem.A, c.B = problem.B, c.Q = problem.Q, c.R = problem.R;
+  c.V = problem.rotation.V;
+  c.rates = problem.rotation.rates;
   return c;
 }
 

@@ -315,11 +315,20 @@ std::string PlacementResult::brief_report() const {
 PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B,
                                 const PlacementRequest& request, const PlacementOptions& options) {
   validate_request(A, B, request, options);
+  return place_exponents(
+      A, B, request,
+      std::make_shared<const FloquetFactors>(compute_floquet_factors(A, options.factors)), options);
+}
+
+PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B,
+                                const PlacementRequest& request,
+                                std::shared_ptr<const FloquetFactors> factors,
+                                const PlacementOptions& options) {
+  validate_request(A, B, request, options);
+  if (!factors || factors->J().rows() != A.rows() || factors->period() != A.period())
+    throw InputError("", "factors", "must be the Floquet factors of A");
   const Eigen::MatrixXd J_wanted = requested_block_matrix(request.exponents);
   const double P = A.period();
-
-  auto factors =
-      std::make_shared<const FloquetFactors>(compute_floquet_factors(A, options.factors));
   if (!factors->is_modal()) {
     // The factors' warning starts with the diagnosis ("monodromy nearly defective (eigenvector
     // condition …)"); its remainder is about the fallback J, which placement cannot use.

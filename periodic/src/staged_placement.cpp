@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "floquet/errors.hpp"
@@ -151,12 +152,15 @@ PlacementResult place_more_exponents(const PeriodicMatrix& A, const PeriodicMatr
       [A, B, K1](double t) { return Eigen::MatrixXd(A(t) + B(t) * K1(t)); });
   const PeriodicMatrix B_stage = selected_columns(B, inputs);
 
+  // One set of factors of the earlier closed loop, for choosing the modes and for placing them.
+  const auto factors =
+      std::make_shared<const FloquetFactors>(compute_floquet_factors(A1, options.factors));
   PlacementRequest request;
   request.exponents = stage.exponents;
-  request.modes = matched_modes(compute_floquet_factors(A1, options.factors), stage);
+  request.modes = matched_modes(*factors, stage);
   PlacementOptions stage_options = options;
   stage_options.grid = static_cast<int>(earlier.gains.size());
-  PlacementResult result = place_exponents(A1, B_stage, request, stage_options);
+  PlacementResult result = place_exponents(A1, B_stage, request, factors, stage_options);
 
   // The whole design: the sum of the two tables (one grid), the verification of the whole loop.
   for (std::size_t j = 0; j < result.gains.size(); ++j)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 
 #include "floquet/errors.hpp"
@@ -77,6 +78,32 @@ TEST(PolePlacement, DampedMathieuWithOneInput) {
   EXPECT_NEAR(r.expected[1].real(), -0.5, 1e-14);
   EXPECT_NEAR(r.expected[1].imag(), 1.0, 1e-14);
   EXPECT_GT(r.conditioning, 1e-3);
+}
+
+// Given the factors of A (as a caller that chose the modes from them does), the placement is the
+// same, to the bit, as the one that computes them; factors of another system are an InputError.
+TEST(PolePlacement, PrecomputedFactorsGiveTheSameDesign) {
+  const double P = pi;
+  Eigen::MatrixXd A0(2, 2), C(2, 2), B0(2, 1);
+  A0 << 0.0, 1.0, -1.0, -0.1;
+  C << 0.0, 0.0, 0.4, 0.0;
+  B0 << 0.0, 1.0;
+  const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
+  const auto B = PeriodicMatrix::constant(P, B0);
+  PlacementRequest request;
+  request.exponents = {-0.5};
+  const PlacementResult computed = place_exponents(A, B, request);
+  const auto factors = std::make_shared<const FloquetFactors>(compute_floquet_factors(A));
+  const PlacementResult given = place_exponents(A, B, request, factors);
+  EXPECT_EQ(given.controlled_modes, computed.controlled_modes);
+  EXPECT_EQ(given.achieved, computed.achieved);
+  ASSERT_EQ(given.gains.size(), computed.gains.size());
+  for (std::size_t k = 0; k < given.gains.size(); ++k)
+    EXPECT_EQ(given.gains[k], computed.gains[k]) << k;
+  const auto other = std::make_shared<const FloquetFactors>(
+      compute_floquet_factors(PeriodicMatrix::constant(P, Eigen::MatrixXd::Identity(3, 3) * -1.0)));
+  EXPECT_THROW(place_exponents(A, B, request, other), InputError);
+  EXPECT_THROW(place_exponents(A, B, request, nullptr), InputError);
 }
 
 TEST(PolePlacement, TwelveStateSyntheticModelWithSixInputs) {

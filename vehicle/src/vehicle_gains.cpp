@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 #include "floquet/errors.hpp"
@@ -124,9 +125,13 @@ std::vector<int> integrator_mode_axes(const floquet::Model& model, const std::st
   return mode_axes(f, integrator_modes_of(f, source), source);
 }
 
-floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
-                                                    const VehicleGainOptions& options,
-                                                    const std::string& source) {
+namespace {
+
+// vehicle_placement_request() from the factors f of model.A.
+floquet::PlacementRequest request_from_factors(const floquet::Model& model,
+                                               const VehicleGainOptions& options,
+                                               const std::string& source,
+                                               const floquet::FloquetFactors& f) {
   floquet::require_valid(options);
   if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
   floquet::PlacementRequest request;
@@ -135,7 +140,6 @@ floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
     if (!options.modes.empty() || !options.exponents.empty())
       throw floquet::InputError(source, "modes",
                                 "give the modes and exponents only without without_sway_force");
-    const floquet::FloquetFactors f = floquet::compute_floquet_factors(model.A);
     const std::vector<int> modes = integrator_modes_of(f, source);
     const std::vector<int> axes = mode_axes(f, modes, source);
     for (std::size_t i = 0; i < modes.size(); ++i) {
@@ -147,28 +151,42 @@ floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
     }
     return request;
   }
-  request.modes = options.modes.empty() ? integrator_modes(model, source) : options.modes;
+  request.modes = options.modes.empty() ? integrator_modes_of(f, source) : options.modes;
   if (request.exponents.empty())
     request.exponents.assign(request.modes.size(), {critically_damped_exponent, 0.0});
   return request;
 }
 
+}  // namespace
+
+floquet::PlacementRequest vehicle_placement_request(const floquet::Model& model,
+                                                    const VehicleGainOptions& options,
+                                                    const std::string& source) {
+  return request_from_factors(model, options, source, floquet::compute_floquet_factors(model.A));
+}
+
 floquet::PlacementResult vehicle_gain_table(const floquet::Model& model,
                                             const VehicleGainOptions& options,
                                             const std::string& source) {
-  const floquet::PlacementRequest request = vehicle_placement_request(model, options, source);
   floquet::PlacementOptions placement;
   placement.grid = options.phases;
   placement.harmonics = options.harmonics;
+  floquet::require_valid(options);  // before the costly factors
+  if (!model.B) throw floquet::InputError(source, "B", "the model has no B matrix");
+  // One set of factors of A: for the modes of the request, the placement and the surge mode.
+  const auto factors = std::make_shared<const floquet::FloquetFactors>(
+      floquet::compute_floquet_factors(model.A, placement.factors));
+  const floquet::PlacementRequest request = request_from_factors(model, options, source, *factors);
   if (options.without_sway_force && model.B->cols() != 6)
     throw floquet::InputError(source, "B", "without_sway_force needs the six body-force inputs");
   const floquet::PeriodicMatrix B =
       options.without_sway_force ? without_column(*model.B, sway_input) : *model.B;
-  const floquet::PlacementResult first = floquet::place_exponents(model.A, B, request, placement);
+  const floquet::PlacementResult first =
+      floquet::place_exponents(model.A, B, request, factors, placement);
   if (!options.surge_velocity_exponent) return first;
   // Stage two: the surge-velocity mode keeps its open-loop exponent in the first closed loop.
   floquet::PlacementStage surge;
-  surge.from = {surge_velocity_mode_exponent(model, source)};
+  surge.from = {surge_velocity_exponent_of(*factors, source)};
   surge.exponents = {*options.surge_velocity_exponent};
   surge.inputs = {surge_input};
   return floquet::place_more_exponents(model.A, B, first, surge, placement);

@@ -83,4 +83,11 @@ PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B
                                 const PlacementRequest& request,
                                 const PlacementOptions& options = {});
 
+// The same with the Floquet factors of A already computed (options.factors is then not used), for
+// a caller that chose request.modes from them: the factors are the costly part of a placement.
+PlacementResult place_exponents(const PeriodicMatrix& A, const PeriodicMatrix& B,
+                                const PlacementRequest& request,
+                                std::shared_ptr<const FloquetFactors> factors,
+                                const PlacementOptions& options = {});
+
 }  // namespace floquet

@@ -39,6 +39,20 @@ double largest_gap(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, double 
   return floquet::testing::largest_exponent_distance(a, b, P);
 }
 
+// x'' + 0.1 x' + (1 − 0.4 cos 2t) x = u, period π: in the first instability tongue (negative real
+// multipliers, antiperiodic factors), one input.
+struct DampedMathieu {
+  PeriodicMatrix A, B;
+};
+DampedMathieu damped_mathieu_with_one_input() {
+  Eigen::MatrixXd A0(2, 2), C(2, 2), B0(2, 1);
+  A0 << 0.0, 1.0, -1.0, -0.1;
+  C << 0.0, 0.0, 0.4, 0.0;
+  B0 << 0.0, 1.0;
+  return {PeriodicMatrix::harmonic(pi, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}}),
+          PeriodicMatrix::constant(pi, B0)};
+}
+
 TEST(PolePlacement, TimeInvariantModelMatchesTheExactResult) {
   Eigen::MatrixXd A0(2, 2), B0(2, 1);
   A0 << 0.0, 1.0, 2.0, -1.0;  // eigenvalues 1 and −2
@@ -56,15 +70,9 @@ TEST(PolePlacement, TimeInvariantModelMatchesTheExactResult) {
 }
 
 TEST(PolePlacement, DampedMathieuWithOneInput) {
-  // x'' + 0.1 x' + (1 − 0.4 cos 2t) x = u: in the first instability tongue (negative real
-  // multipliers, antiperiodic factors); move the unstable exponent to −0.5.
+  // Move the unstable exponent of the damped Mathieu equation to −0.5.
   const double P = pi;
-  Eigen::MatrixXd A0(2, 2), C(2, 2), B0(2, 1);
-  A0 << 0.0, 1.0, -1.0, -0.1;
-  C << 0.0, 0.0, 0.4, 0.0;
-  B0 << 0.0, 1.0;
-  const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
-  const auto B = PeriodicMatrix::constant(P, B0);
+  const auto [A, B] = damped_mathieu_with_one_input();
   EXPECT_EQ(poincare_exponents(A).stability, Stability::unstable);
   PlacementRequest request;
   request.exponents = {-0.5};
@@ -83,13 +91,7 @@ TEST(PolePlacement, DampedMathieuWithOneInput) {
 // Given the factors of A (as a caller that chose the modes from them does), the placement is the
 // same, to the bit, as the one that computes them; factors of another system are an InputError.
 TEST(PolePlacement, PrecomputedFactorsGiveTheSameDesign) {
-  const double P = pi;
-  Eigen::MatrixXd A0(2, 2), C(2, 2), B0(2, 1);
-  A0 << 0.0, 1.0, -1.0, -0.1;
-  C << 0.0, 0.0, 0.4, 0.0;
-  B0 << 0.0, 1.0;
-  const auto A = PeriodicMatrix::harmonic(P, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
-  const auto B = PeriodicMatrix::constant(P, B0);
+  const auto [A, B] = damped_mathieu_with_one_input();
   PlacementRequest request;
   request.exponents = {-0.5};
   const PlacementResult computed = place_exponents(A, B, request);
@@ -100,8 +102,8 @@ TEST(PolePlacement, PrecomputedFactorsGiveTheSameDesign) {
   ASSERT_EQ(given.gains.size(), computed.gains.size());
   for (std::size_t k = 0; k < given.gains.size(); ++k)
     EXPECT_EQ(given.gains[k], computed.gains[k]) << k;
-  const auto other = std::make_shared<const FloquetFactors>(
-      compute_floquet_factors(PeriodicMatrix::constant(P, Eigen::MatrixXd::Identity(3, 3) * -1.0)));
+  const auto other = std::make_shared<const FloquetFactors>(compute_floquet_factors(
+      PeriodicMatrix::constant(pi, Eigen::MatrixXd::Identity(3, 3) * -1.0)));
   EXPECT_THROW(place_exponents(A, B, request, other), InputError);
   EXPECT_THROW(place_exponents(A, B, request, nullptr), InputError);
 }

@@ -1,7 +1,8 @@
 // lapack_api() for the command-line programs: the table of the plugin floquet_lapack.so, loaded on
-// the first call, so that a run that needs no LAPACK routine (most small models: their
-// eigenvalues come from Eigen) never loads and relocates OpenBLAS. The plugin is found relative to
-// the program, FLOQUET_LAPACK_PLUGIN_FROM_BIN (build/lib/floquet/ beside build/bin/,
+// the first call, so that a run that needs no LAPACK routine (--help, bad input, a simulation)
+// never loads and relocates OpenBLAS, and one that does (the periodic Schur form at the end of
+// every exponents run, products from n = 16 on) loads it when it gets there. The plugin is found
+// relative to the program, FLOQUET_LAPACK_PLUGIN_FROM_BIN (build/lib/floquet/ beside build/bin/,
 // PREFIX/lib/floquet/ when installed). See lapack_api.hpp.
 #include <dlfcn.h>
 

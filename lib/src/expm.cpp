@@ -68,7 +68,7 @@ void odd_even_parts(const Matrix& A, const double* b, int m, BasicExpmWorkspace<
 // blocked) for large n as the products (floquet/linalg/product.hpp), Eigen's LU below.
 void solve_pade_system(BasicExpmWorkspace<Eigen::MatrixXd>& w, Eigen::MatrixXd& result) {
   const int n = static_cast<int>(w.T.rows());
-  if (static_cast<double>(n) * n * n < blas_product_threshold || !detail::blas_products_allowed()) {
+  if (!detail::blas_product(n, n, n)) {
     w.lu.compute(w.T);
     w.T = w.V + w.U;
     result = w.lu.solve(w.T);

@@ -49,12 +49,13 @@ struct LapackApi {
 // be loaded.
 const LapackApi& lapack_api();
 
-// Whether the products and the Padé solve of the stepping loops may go to OpenBLAS
-// (floquet/linalg/product.hpp): not when the address space is limited (ulimit -v). OpenBLAS then
-// may not get its 128 MB work buffers, and its allocator retries forever instead of failing: a
-// run that should end "out of memory" would hang (its worker thread loops, and the exit waits for
-// it). Eigen's products fail cleanly. Decided once per process, without loading the plugin.
-bool blas_products_allowed();
+// Whether an m×k times k×n product (or an n×n Padé solve, m = n = k) of the stepping loops goes
+// to OpenBLAS (floquet/linalg/product.hpp): from m·n·k = blas_product_threshold on, and not when
+// the address space is limited (ulimit -v). OpenBLAS then may not get its 128 MB work buffers, and
+// its allocator retries forever instead of failing: a run that should end "out of memory" would
+// hang (its worker thread loops, and the exit waits for it). Eigen's products fail cleanly. The
+// limit is read once per process, without loading the plugin.
+bool blas_product(std::ptrdiff_t m, std::ptrdiff_t n, std::ptrdiff_t k);  // Eigen::Index sizes
 
 // The table of the routines linked into the calling object (lapack_routines.cpp): what
 // lapack_linked.cpp returns and what the plugin hands out.

@@ -71,6 +71,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
+# Krylov eigensolvers (header-only) for the leading multipliers of large sparse models.
+find_package(Spectra 1.0 REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
 # Distributed stability charts (mpirun -np K floquet chart …) when OpenMPI is installed.
 find_package(MPI COMPONENTS C QUIET)
 option(FLOQUET_WITH_MPI "Build MPI support into 'floquet chart'" ${MPI_C_FOUND})

@@ -7,6 +7,7 @@ add_library(floquet_linalg
   src/lapack_routines.cpp
   src/lapack_linked.cpp
   src/product.cpp
+  src/expmv.cpp
 )
 add_library(floquet::linalg ALIAS floquet_linalg)
 floquet_precompile_headers(floquet_linalg)
@@ -16,7 +17,8 @@ target_include_directories(floquet_linalg PUBLIC
 set_target_properties(floquet_linalg PROPERTIES EXPORT_NAME linalg POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_linalg
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:floquet_warnings> LAPACKE::LAPACKE SLICOT::SLICOT LAPACK::LAPACK)
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> LAPACKE::LAPACKE SLICOT::SLICOT LAPACK::LAPACK
+    Threads::Threads)
 
 # The command-line programs link floquet_lapack_on_demand instead of LAPACK: its object defines
 # lapack_api() as the table of the plugin floquet_lapack.so, opened on first use, so that the

@@ -39,6 +39,8 @@ add_library(floquet_periodic
   src/linearize.cpp
   src/nonlinear_model_file.cpp
   src/periodic_lyapunov.cpp src/periodic_h2_norm.cpp src/stein_equation.cpp
+  src/sparse_periodic_matrix.cpp src/sparse_model_file.cpp src/sparse_monodromy.cpp
+  src/leading_exponents.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
 floquet_precompile_headers(floquet_periodic)
@@ -48,4 +50,12 @@ target_include_directories(floquet_periodic PUBLIC
 set_target_properties(floquet_periodic PROPERTIES EXPORT_NAME periodic POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> yaml-cpp Threads::Threads Boost::headers muparser::muparser)
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> yaml-cpp Threads::Threads Boost::headers muparser::muparser
+    $<BUILD_INTERFACE:Spectra::Spectra>)
+
+# GCC 12 reports a -Wuse-after-free false positive inside Eigen's free() as inlined into Spectra's
+# UpperHessenbergEigen (Spectra 1.0.1); the location is Eigen's header, which the precompiled
+# header includes before any pragma could cover it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  set_source_files_properties(src/leading_exponents.cpp PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
+endif()

@@ -48,7 +48,8 @@ add_executable(test_linalg
   lib/test_eigen.cpp
   lib/test_periodic_schur.cpp
   lib/test_gauss_legendre.cpp
-  lib/test_product.cpp)
+  lib/test_product.cpp
+  lib/test_expmv.cpp)
 target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
 floquet_add_gtests(test_linalg unit)
 floquet_precompile_headers(test_linalg TESTS)
@@ -72,6 +73,7 @@ add_executable(test_periodic
   periodic/test_status.cpp
   periodic/test_atomic_file.cpp
   periodic/test_spectrum.cpp
+  periodic/test_sparse_exponents.cpp
   periodic/test_chart.cpp
   periodic/test_periodic_riccati.cpp
   periodic/test_periodic_lyapunov.cpp)
@@ -84,23 +86,29 @@ floquet_mark_slow(unit
   PolePlacement.DampedMathieuWithOneInput
   PolePlacement.TwelveStateSyntheticModelWithSixInputs
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
-  PolePlacement.AutomaticTableStopsAtTheCapWithAWarning)
+  PolePlacement.AutomaticTableStopsAtTheCapWithAWarning
+  LeadingExponents.TwentyThousandStatesFromMatrixMarketFiles
+  LeadingExponents.AgreeWithTheDenseRouteOnARandomSparseModel)
 
-add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp tools/test_cli_edges.cpp)
+add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp tools/test_cli_edges.cpp
+  tools/test_sparse_cli.cpp)
 target_include_directories(test_cli PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
 target_link_libraries(test_cli PRIVATE GTest::gtest_main Eigen3::Eigen floquet_warnings)
 target_compile_definitions(test_cli PRIVATE
   FLOQUET_CLI="$<TARGET_FILE:floquet>"
   MAKE_SYNTHETIC_MODELS="$<TARGET_FILE:make_synthetic_models>"
+  MAKE_SPARSE_MODEL="$<TARGET_FILE:make_sparse_model>"
   FLOQUET_CHECK_GAIN_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/tools/check_gain_table.py"
   ${FLOQUET_TEST_FOLDERS})
-add_dependencies(test_cli floquet make_synthetic_models)
+add_dependencies(test_cli floquet make_synthetic_models make_sparse_model)
 floquet_add_gtests(test_cli cli)
 floquet_precompile_headers(test_cli TESTS)
 floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
   Cli.PlaceGainTableRebuiltFromTheCsvAloneMeetsTheRequest
   LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
-  LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput)
+  LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput
+  SparseCli.LeadingExponentsMatchTheExactOnesWithTheDocumentedKeys
+  SparseCli.ModelsAboveTwoThousandStatesTakeTheSparseRouteAndSaySo)
 
 add_executable(test_vehicle
   vehicle/test_params.cpp
@@ -242,7 +250,7 @@ if(NOT FLOQUET_SANITIZE AND NOT FLOQUET_SANITIZE_THREAD)
 endif()
 
 # The tests whose code runs on several threads (stepping, charts, concurrent instantiation of a
-# parametric model, copies of a nonlinear system, the paddle force map): under ThreadSanitizer
+# parametric model, copies of a nonlinear system, the paddle force map, the sparse products): under ThreadSanitizer
 # (FLOQUET_SANITIZE_THREAD=ON) they are one binary, test_threads, built from only their sources, and
 # one test, label tsan (scripts/check.sh builds just this binary in that configuration).
 if(FLOQUET_SANITIZE_THREAD)
@@ -252,7 +260,8 @@ if(FLOQUET_SANITIZE_THREAD)
     periodic/test_chart.cpp
     periodic/test_parametric_model.cpp
     periodic/test_nonlinear_model_file.cpp
-    vehicle/test_paddle_force_map.cpp)
+    vehicle/test_paddle_force_map.cpp
+    lib/test_expmv.cpp)
   target_include_directories(test_threads PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
   target_link_libraries(test_threads PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
   target_compile_definitions(test_threads PRIVATE ${FLOQUET_TEST_FOLDERS})
@@ -263,7 +272,8 @@ if(FLOQUET_SANITIZE_THREAD)
     Chart.*
     ParametricModel.ConcurrentInstantiationGivesTheSequentialResults
     NonlinearModelFile.CopiesEvaluateCorrectlyFromSeveralThreads
-    PaddleForceMap.MatchesTheSteadyStatesBetweenNodes)
+    PaddleForceMap.MatchesTheSteadyStatesBetweenNodes
+    Expmv.ThreadsSplitTheRowsAndGiveBitIdenticalResults)
   list(JOIN threaded_tests ":" threaded_filter)
   add_test(NAME ThreadSanitizer.threads COMMAND test_threads --gtest_filter=${threaded_filter})
   set_tests_properties(ThreadSanitizer.threads PROPERTIES

@@ -8,3 +8,10 @@ target_compile_definitions(make_synthetic_models PRIVATE FLOQUET_VERSION="${PROJ
 
 add_executable(stiff_exponents stiff_exponents.cpp)
 target_link_libraries(stiff_exponents PRIVATE floquet::periodic floquet_warnings)
+
+# make_sparse_model writes the large sparse models with known exponents of the sparse route's
+# benchmark (tools/bench/bench_sparse_exponents.py) and command-line tests.
+add_executable(make_sparse_model make_sparse_model.cpp)
+target_include_directories(make_sparse_model PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(make_sparse_model PRIVATE floquet::periodic floquet_warnings)
+target_compile_definitions(make_sparse_model PRIVATE FLOQUET_VERSION="${PROJECT_VERSION}")

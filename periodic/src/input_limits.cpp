@@ -14,7 +14,8 @@ std::string exceeds(const std::string& what, std::uintmax_t limit, const std::st
 
 }  // namespace
 
-std::string read_file(const std::filesystem::path& path, const std::string& what) {
+std::string read_file(const std::filesystem::path& path, const std::string& what,
+                      std::uintmax_t max_bytes) {
   const std::string file = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -28,7 +29,7 @@ std::string read_file(const std::filesystem::path& path, const std::string& what
         "not a regular file (a device, FIFO or socket); a " + what + " must be a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(file, "", "cannot read the size: " + ec.message());
-  if (size > file_bytes) throw InputError(file, "", exceeds("file size", file_bytes, "bytes"));
+  if (size > max_bytes) throw InputError(file, "", exceeds("file size", max_bytes, "bytes"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open for reading");
   // Read at most file_bytes + 1, in case the file grew since its size was taken.

@@ -1,9 +1,12 @@
 #include "floquet/matrix_market.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "floquet/errors.hpp"
 #include "floquet/input_limits.hpp"
@@ -128,7 +131,121 @@ void read_coordinates(DataLines& lines, const Banner& b, long entries, Eigen::Ma
   }
 }
 
+// The data of a file for the sparse reader: one pass over the text with std::from_chars.
+class FastLines {
+ public:
+  FastLines(const std::string& text, std::size_t start, std::string file, int line)
+      : text_(text), position_(start), file_(std::move(file)), line_number_(line) {}
+  // The next data line (comments and blank lines skipped) as [begin, end); false at the end.
+  bool next(const char*& begin, const char*& end) {
+    while (position_ < text_.size()) {
+      const std::size_t stop = std::min(text_.find('\n', position_), text_.size());
+      begin = text_.data() + position_;
+      end = text_.data() + stop;
+      position_ = stop + 1;
+      ++line_number_;
+      if (static_cast<std::size_t>(end - begin) > input_limits::line_chars)
+        input_limits::check_line(std::string(begin, end), file_, line_number_);
+      while (begin < end && (*begin == ' ' || *begin == '\t'))
+        ++begin;
+      while (end > begin && (end[-1] == '\r' || end[-1] == ' ' || end[-1] == '\t'))
+        --end;
+      if (begin == end || *begin == '%') continue;
+      return true;
+    }
+    return false;
+  }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw InputError(file_, "", reason, line_number_);
+  }
+
+ private:
+  const std::string& text_;
+  std::size_t position_;
+  std::string file_;
+  int line_number_;
+};
+
+// Reads a number at p (skipping blanks); false when there is none.
+template <class T>
+bool read_number(const char*& p, const char* end, T& value) {
+  while (p < end && (*p == ' ' || *p == '\t'))
+    ++p;
+  if (p < end && *p == '+') ++p;
+  const auto [stop, ec] = std::from_chars(p, end, value);
+  if (ec != std::errc() || (stop < end && *stop != ' ' && *stop != '\t')) return false;
+  p = stop;
+  return true;
+}
+
+void read_sparse_sizes(FastLines& lines, const Banner& b, long& rows, long& cols, long& entries) {
+  const char *begin = nullptr, *end = nullptr;
+  if (!lines.next(begin, end)) lines.fail("missing size line");
+  const std::string line(begin, end);
+  const char* p = begin;
+  const bool ok =
+      read_number(p, end, rows) && read_number(p, end, cols) &&
+      (b.format == "array" ? (entries = rows * cols, true) : read_number(p, end, entries));
+  if (!ok || rows <= 0 || cols <= 0 || entries < 0) lines.fail("bad size line '" + line + "'");
+  if (rows > std::numeric_limits<int>::max() || cols > std::numeric_limits<int>::max())
+    lines.fail("a " + line + " matrix exceeds the limit of 2147483647 rows or columns");
+  if (static_cast<double>(entries) > input_limits::sparse_entries)
+    lines.fail(std::to_string(entries) + " entries exceed the limit of " +
+               std::to_string(static_cast<long>(input_limits::sparse_entries)));
+  if (b.symmetry != "general" && rows != cols) lines.fail("a symmetric matrix must be square");
+}
+
+using Triplets = std::vector<Eigen::Triplet<double, int>>;
+
+void read_sparse_entries(FastLines& lines, const Banner& b, long rows, long cols, long entries,
+                         Triplets& triplets) {
+  const char *begin = nullptr, *end = nullptr;
+  for (long k = 0; k < entries; ++k) {
+    if (!lines.next(begin, end)) lines.fail("fewer entries than declared");
+    const char* p = begin;
+    long i = k % rows + 1, j = k / rows + 1;  // the array format's column-major order
+    double v = 1.0;
+    const bool ok = (b.format == "array" || (read_number(p, end, i) && read_number(p, end, j))) &&
+                    (b.field == "pattern" || read_number(p, end, v));
+    if (!ok) lines.fail("bad entry '" + std::string(begin, end) + "'");
+    if (i < 1 || i > rows || j < 1 || j > cols)
+      lines.fail("index out of range in '" + std::string(begin, end) + "'");
+    if (!std::isfinite(v)) lines.fail("non-finite entry");
+    if (v == 0.0 && b.format == "array") continue;
+    triplets.emplace_back(static_cast<int>(i - 1), static_cast<int>(j - 1), v);
+    if (i != j && b.symmetry == "symmetric")
+      triplets.emplace_back(static_cast<int>(j - 1), static_cast<int>(i - 1), v);
+    if (i != j && b.symmetry == "skew-symmetric")
+      triplets.emplace_back(static_cast<int>(j - 1), static_cast<int>(i - 1), -v);
+  }
+}
+
 }  // namespace
+
+Eigen::SparseMatrix<double, Eigen::RowMajor> read_sparse_matrix_market(
+    const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::string text =
+      input_limits::read_file(path, "Matrix Market file", input_limits::sparse_file_bytes);
+  const std::size_t first_end = std::min(text.find('\n'), text.size());
+  if (text.empty()) throw InputError(file, "", "empty Matrix Market file", 1);
+  const std::string banner_line = text.substr(0, first_end);
+  input_limits::check_line(banner_line, file, 1);
+  const Banner banner = read_banner(banner_line, file);
+  FastLines lines(text, first_end + 1, file, 1);
+  long rows = 0, cols = 0, entries = 0;
+  read_sparse_sizes(lines, banner, rows, cols, entries);
+  Triplets triplets;
+  // Reserved from what the text can hold (an entry is at least "i j\n"), not from the declared
+  // count, which three lines could set to the limit.
+  const auto possible = std::min<std::size_t>(static_cast<std::size_t>(entries), text.size() / 4);
+  triplets.reserve(possible * (banner.symmetry == "general" ? 1 : 2));
+  read_sparse_entries(lines, banner, rows, cols, entries, triplets);
+  Eigen::SparseMatrix<double, Eigen::RowMajor> M(rows, cols);
+  M.setFromTriplets(triplets.begin(), triplets.end());
+  M.makeCompressed();
+  return M;
+}
 
 Eigen::MatrixXd read_matrix_market(const std::filesystem::path& path) {
   const std::string file = path.string();

@@ -1,4 +1,4 @@
-add_executable(floquet main.cpp exponents_command.cpp factors_command.cpp place_command.cpp
+add_executable(floquet main.cpp exponents_command.cpp leading_exponents_output.cpp factors_command.cpp place_command.cpp
   linearize_command.cpp chart_command.cpp distributed_chart.cpp model_settings.cpp
   lqr_command.cpp lyapunov_command.cpp h2norm_command.cpp riccati_problem.cpp)
 floquet_precompile_headers(floquet CLI)

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <complex>
@@ -8,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "floquet/exponents.hpp"
 #include "floquet/model_file.hpp"
 #include "json_values.hpp"
+#include "leading_exponents_output.hpp"
 #include "model_settings.hpp"
 #include "plot.hpp"
 #include "unconverged.hpp"
@@ -35,6 +38,9 @@ struct ExponentsArguments {
   bool json = false;
   std::string plot;  // --plot MULT.png, empty when not asked for
   bool allow_unconverged = false;
+  int leading = 0;   // --leading K: the sparse route
+  int subspace = 0;  // --subspace M
+  int initial_steps = 0;
 };
 
 std::string complex_text(std::complex<double> z, int digits) {
@@ -157,6 +163,36 @@ class TemporaryFile {
   std::string path_;
 };
 
+// --leading K, or a model too large for the dense route.
+int run_sparse_route(const ExponentsArguments& args, std::optional<SparseModel> model) {
+  if (!args.settings.empty())
+    throw InputError("", "--set", "a parametric model has no sparse route (--leading)");
+  if (!args.plot.empty()) throw InputError("", "--plot", "not available with the sparse route");
+  if (args.method != "magnus6")
+    throw InputError("", "--method",
+                     "the sparse route has its own rule (commutator-free Magnus-4); leave "
+                     "--method out");
+  if (!model) model = load_sparse_model(args.model);
+  LeadingRequest request;
+  if (args.leading > 0) {
+    request.count = args.leading;
+  } else {
+    std::fprintf(stderr,
+                 "floquet: n = %ld: the %d leading exponents by the sparse route (the dense "
+                 "route would need %.0f MB per step factor); --leading K to choose K\n",
+                 static_cast<long>(model->A.rows()), request.count,
+                 8e-6 * static_cast<double>(model->A.rows()) * model->A.rows());
+  }
+  request.tolerance = args.tolerance;
+  request.subspace = args.subspace;
+  request.initial_steps = args.initial_steps;
+  request.steps = args.steps;
+  request.max_steps = std::min(args.max_steps, 1 << 14);
+  request.json = args.json;
+  request.allow_unconverged = args.allow_unconverged;
+  return run_leading_exponents(*model, request);
+}
+
 }  // namespace
 
 Action add_exponents_command(CLI::App& app) {
@@ -181,6 +217,18 @@ Action add_exponents_command(CLI::App& app) {
                   "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
                   "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
+  sub->add_option("--leading", args->leading,
+                  "only the K multipliers of largest modulus, by the sparse route (Matrix Market "
+                  "matrices kept sparse, Arnoldi on the monodromy's action); automatic with "
+                  "K = 10 for models of more than 2000 states")
+      ->check(floquet::cli::whole_number_in(1, 100000));
+  sub->add_option("--subspace", args->subspace,
+                  "sparse route: the Krylov dimension of Arnoldi; 0 = automatic "
+                  "(max(2K + 3, K + 13))")
+      ->check(floquet::cli::whole_number_in(0, 100000));
+  sub->add_option("--initial-steps", args->initial_steps,
+                  "sparse route: the first step count of the doubling; 0 = automatic")
+      ->check(floquet::cli::whole_number_in(0, 1 << 14));
   add_set_option(*sub, args->settings);
   add_allow_unconverged_flag(*sub, args->allow_unconverged);
   sub->add_option("--plot", args->plot,
@@ -188,6 +236,9 @@ Action add_exponents_command(CLI::App& app) {
                   "(tools/plot/plot_multipliers.py, needs python3-matplotlib)");
 
   return [args]() {
+    std::optional<SparseModel> large;
+    if (args->leading == 0 && args->settings.empty()) large = large_sparse_model(args->model);
+    if (args->leading > 0 || large) return run_sparse_route(*args, std::move(large));
     if (!args->plot.empty()) check_plot_path(args->plot);
     const Model model = load_model_with_settings(args->model, args->settings);
     ExponentOptions options;

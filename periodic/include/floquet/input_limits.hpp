@@ -20,6 +20,10 @@ inline constexpr std::uintmax_t file_bytes = std::uintmax_t{16} << 20;
 inline constexpr std::size_t line_chars = 4096;
 // Rows x columns of one dense matrix (a Matrix Market size line): 2048 x 2048, 32 MiB.
 inline constexpr double matrix_entries = 2048.0 * 2048.0;
+// A Matrix Market file read as a sparse matrix (the large-model route): 1 GiB, about 35 million
+// coordinate entries; and at most that many entries, of a matrix of at most 2^31 − 1 rows.
+inline constexpr std::uintmax_t sparse_file_bytes = std::uintmax_t{1} << 30;
+inline constexpr double sparse_entries = 5e7;
 // Data rows of a CSV reference.
 inline constexpr std::size_t table_rows = 1000000;
 // Characters of one muParser expression and the nesting depth of its parentheses.
@@ -31,7 +35,8 @@ inline constexpr int document_nesting = 64;
 // The whole content of an input file after checking that it is a regular file (not a folder, a
 // device or a FIFO) of at most file_bytes. `what` names the kind of file in messages ("Matrix
 // Market file"). Throws InputError.
-std::string read_file(const std::filesystem::path& path, const std::string& what);
+std::string read_file(const std::filesystem::path& path, const std::string& what,
+                      std::uintmax_t max_bytes = file_bytes);
 
 // Checks one line (its 1-based number `line`) of a line-oriented file against line_chars.
 void check_line(const std::string& text, const std::string& file, int line);

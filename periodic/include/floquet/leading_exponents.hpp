@@ -1,0 +1,80 @@
+// The K Floquet multipliers of largest modulus (the K least stable Poincaré exponents) of a large
+// sparse x' = A(t) x, from the action of the monodromy matrix alone: implicitly restarted Arnoldi
+// (Spectra's GenEigsSolver, with locking of converged Ritz values) on X ↦ Φ(P, 0) X applied by
+// SparseMonodromy, the step count doubled until two levels agree. Memory O(nnz·K + n·m), m the
+// Krylov dimension; Φ is never formed.
+//
+//   const floquet::SparseModel model = floquet::load_sparse_model("big.yaml");
+//   floquet::LeadingExponentOptions options;
+//   options.count = 10;
+//   const floquet::LeadingExponentResult r = floquet::leading_exponents(model.A, options);
+//   std::puts(r.brief_report().c_str());   // "converged: 10 leading exponents, 64 steps, ..."
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "floquet/sparse_periodic_matrix.hpp"
+#include "floquet/status.hpp"
+
+namespace floquet {
+
+// What a level of the step doubling reports to a progress callback.
+struct LeadingExponentProgress {
+  int steps = 0;                   // of the level just finished
+  long operator_applications = 0;  // Φ·v so far, all levels
+  double error_estimate = -1.0;    // against the previous level; < 0 at the first
+};
+
+struct LeadingExponentOptions {
+  int count = 10;  // K ≥ 1; a conjugate pair cut by K is completed (K + 1 values are returned)
+  // The Krylov dimension m (Spectra's ncv); 0 chooses max(2K + 1, K + 12), at most n.
+  int subspace = 0;
+  // Relative, as ExponentResult::error_estimate: the largest per-value estimate (see
+  // LeadingExponentResult::absolute_errors) divided by max(max_i |ω_i|, 1/P), over the K values.
+  double tolerance = 1e-10;
+  // Arnoldi's stopping test on each Ritz value (Spectra's tol): ‖r‖ ≤ this · |μ|.
+  double ritz_tolerance = 1e-12;
+  // 0: automatic doubling from initial_steps, the result extrapolated from the last two levels
+  // (Richardson); N: the values of N steps, 2N for the estimate.
+  int steps = 0;
+  int initial_steps = 0;  // 0: from the highest harmonic and sup‖A‖
+  int max_steps = 1 << 14;
+  int max_restarts = 500;  // per level
+  // Threads of the sparse products; 0: all cores. Results are bit-identical for any count.
+  int threads = 0;
+  std::function<void(const LeadingExponentProgress&)> progress;  // after each level, if set
+
+  bool is_valid(std::string* why) const;
+};
+
+struct LeadingExponentResult : Outcome {
+  double period = 0.0;
+  Eigen::Index dimension = 0;
+  int count = 0;  // values returned
+  // Sorted by decreasing real part of the exponent (pairs: positive imaginary part first).
+  Eigen::VectorXcd multipliers, log_multipliers, exponents;
+  // ‖Φ x_i − μ_i x_i‖ / (|μ_i| ‖x_i‖) at the finer step count, and the per-value error estimate
+  // (1/s): the residual divided by P plus the step-doubling difference |ω_i(N) − ω_i(2N)|,
+  // divided by 15 in automatic mode (the error of the 2N values, which the extrapolated ones
+  // returned there are well within: the rule's error expands in h⁴, h⁶, …).
+  Eigen::VectorXd residuals, absolute_errors;
+  std::vector<bool> converged_values;  // absolute_errors[i] ≤ tolerance · scale
+  int steps = 0;
+  long operator_applications = 0;  // Φ applied to one vector, all levels and the residuals
+  long sparse_products = 0;        // sparse-matrix × vector products
+  double error_estimate = 0.0;     // max_i absolute_errors[i] / scale
+  double absolute_error_estimate = 0.0;
+
+  // "converged: 10 leading exponents, 128 steps, 412 applications of the monodromy, ..."
+  std::string brief_report() const;
+};
+
+// Throws InputError for invalid options or count ≥ n − 1 (use the dense route there).
+LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
+                                        const LeadingExponentOptions& options = {});
+
+}  // namespace floquet

@@ -1,0 +1,52 @@
+// The monodromy action X ↦ Φ(P, 0) X of x' = A(t) x for a large sparse A, without forming Φ (n²
+// memory) or any matrix exponential: each step is the fourth-order commutator-free Magnus rule
+//   Φ(t + h, t) ≈ exp(h (a₂ A₁ + a₁ A₂)) · exp(h (a₁ A₁ + a₂ A₂)),
+//   A_j = A(t + c_j h), c = 1/2 ∓ √3/6, a₁ = 1/4 + √3/6, a₂ = 1/4 − √3/6
+// (Blanes & Moan 2006; the same Gauss nodes as Magnus-4, without its commutator), and every
+// exponential is applied by linalg::expmv_in_place. Its generators are single sparse matrices on
+// A's pattern, so one Taylor term costs one sparse product, where Magnus-4's commutator would cost
+// four.
+//
+//   const floquet::SparsePeriodicMatrix A = ...;
+//   const floquet::SparseMonodromy phi(A, 64);      // 64 steps over the period
+//   Eigen::MatrixXd X = Eigen::MatrixXd::Identity(A.rows(), 2);
+//   phi.apply(X);                                  // X ← Φ(P, 0) X
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "floquet/linalg/expmv.hpp"
+#include "floquet/sparse_periodic_matrix.hpp"
+
+namespace floquet {
+
+// The work of one application.
+struct SparseMonodromyWork {
+  long products = 0;  // sparse-matrix × block products
+  bool terms_exhausted = false;
+};
+
+class SparseMonodromy {
+ public:
+  // steps ≥ 1 equal steps over [0, P); each sparse product on up to `threads` threads (results
+  // bit-identical for any count). A must outlive the object. Throws InputError for steps < 1 or
+  // threads < 1. Computes the shift and norm of every step's two generators once (2·steps
+  // passes over A's values), so that each application only re-forms the generators' values.
+  SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int threads = 1);
+
+  Eigen::Index dimension() const { return A_->rows(); }
+  int steps() const { return steps_; }
+
+  // X ← Φ(P, 0) X for a block X with n rows. Thread-safe: state lives in the call.
+  SparseMonodromyWork apply(Eigen::Ref<Eigen::MatrixXd> X) const;
+
+ private:
+  const SparsePeriodicMatrix* A_;
+  int steps_;
+  linalg::ExpmvOptions expmv_;
+  std::vector<linalg::ShiftedNorm> norms_;  // two per step, in the order they are applied
+};
+
+}  // namespace floquet

@@ -1,0 +1,66 @@
+// A large sparse periodic matrix A(t + P) = A(t) in harmonic form,
+// A(t) = A₀ + Σ_k (C_k cos kΩt + S_k sin kΩt), Ω = 2π/P, held on the union of the terms' patterns
+// so that any linear combination Σ_i w_i A(t_i) is one pass over the values (no allocation, no
+// pattern merge per step). Memory: (1 + 2K) values and one index per structural nonzero.
+//
+//   floquet::SparseRowMatrix A0 = ..., C1 = ..., S1 = ...;     // n×n each
+//   const auto A = floquet::SparsePeriodicMatrix::harmonic(2.0, A0, {{1, C1, S1}});
+//   floquet::SparseRowMatrix G;
+//   const double times[] = {0.1, 0.3}, weights[] = {0.5, 0.5};
+//   A.combination(times, weights, G);   // G = (A(0.1) + A(0.3)) / 2
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "floquet/periodic_matrix.hpp"
+
+namespace floquet {
+
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+struct SparseHarmonic {
+  int order = 1;        // positive, unique within a series
+  SparseRowMatrix cos;  // same shape as the constant term; an empty 0×0 matrix means zero
+  SparseRowMatrix sin;
+};
+
+class SparsePeriodicMatrix {
+ public:
+  SparsePeriodicMatrix() = default;
+
+  // Throws InputError on a non-square or mismatched term, non-finite entries, a non-positive
+  // period, or non-positive or repeated orders.
+  static SparsePeriodicMatrix harmonic(double period, const SparseRowMatrix& constant,
+                                       const std::vector<SparseHarmonic>& terms = {});
+
+  // The sparse form of a dense periodic matrix with a harmonic series (the harmonic form and
+  // trigonometric samples); exact zeros are dropped. Throws InputError for other forms.
+  static SparsePeriodicMatrix from_dense(const PeriodicMatrix& A);
+
+  double period() const { return period_; }
+  Eigen::Index rows() const { return pattern_.rows(); }
+  Eigen::Index nonzeros() const { return pattern_.nonZeros(); }  // of the union pattern
+  int highest_order() const { return orders_.empty() ? 0 : orders_.back(); }
+  const std::vector<int>& orders() const { return orders_; }
+  double mean_trace() const;  // trace of A₀ (1/s)
+  // Σ of the terms' 1-norms: an upper bound of sup_t ‖A(t)‖₁.
+  double norm_bound() const;
+
+  // out = Σ_i weights[i] · A(times[i]), on the union pattern (out keeps it across calls).
+  void combination(std::span<const double> times, std::span<const double> weights,
+                   SparseRowMatrix& out) const;
+  // A(t) as a sparse matrix on the union pattern.
+  SparseRowMatrix at(double t) const;
+
+ private:
+  double period_ = 1.0;
+  SparseRowMatrix pattern_;                 // the union pattern (values unused)
+  Eigen::VectorXd constant_;                // A₀'s values on the pattern
+  std::vector<int> orders_;                 // ascending
+  std::vector<Eigen::VectorXd> cos_, sin_;  // per order, on the pattern
+};
+
+}  // namespace floquet

@@ -1,0 +1,342 @@
+#include "floquet/leading_exponents.hpp"
+
+#include <Spectra/GenEigsSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+#include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+#include "floquet/sparse_monodromy.hpp"
+
+namespace floquet {
+namespace {
+
+// Below this dimension Φ is formed from its action on the identity and all its eigenvalues are
+// taken densely: Arnoldi needs m ≥ K + 3 ≤ n, and for small n the dense route costs less anyway.
+constexpr Eigen::Index dense_below = 64;
+
+// Spectra's operator concept: y = Φ x, counting the work.
+class MonodromyOperator {
+ public:
+  using Scalar = double;
+  explicit MonodromyOperator(const SparseMonodromy& phi) : phi_(phi) {}
+  Eigen::Index rows() const { return phi_.dimension(); }
+  Eigen::Index cols() const { return phi_.dimension(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
+    products += phi_.apply(y).products;
+    ++applications;
+  }
+  mutable long products = 0, applications = 0;
+
+ private:
+  const SparseMonodromy& phi_;
+};
+
+// The eigenpairs of one step count.
+struct Level {
+  int steps = 0;
+  Eigen::VectorXcd multipliers;
+  Eigen::MatrixXcd vectors;  // unit columns
+  bool complete = true;      // every requested Ritz value converged
+  // Per value: |ln μ_i − ln ν| for the nearest ν of the level before (∞ at the first level).
+  Eigen::VectorXd change;
+  long applications = 0, products = 0;
+};
+
+// The order of the result: decreasing modulus (real part of the exponent), then positive
+// imaginary part first.
+std::vector<Eigen::Index> result_order(const Eigen::VectorXcd& mu) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(mu.size()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    const double la = std::log(std::abs(mu[a])), lb = std::log(std::abs(mu[b]));
+    if (std::abs(la - lb) > 1e-12 * std::max({1.0, std::abs(la), std::abs(lb)})) return la > lb;
+    return mu[a].imag() > mu[b].imag();
+  });
+  return order;
+}
+
+Level sorted(Level level, Eigen::Index keep) {
+  const auto order = result_order(level.multipliers);
+  const Eigen::Index count = std::min<Eigen::Index>(keep, level.multipliers.size());
+  Eigen::VectorXcd mu(count);
+  Eigen::MatrixXcd X(level.vectors.rows(), count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    mu[i] = level.multipliers[order[i]];
+    X.col(i) = level.vectors.col(order[i]);
+  }
+  level.multipliers = mu;
+  level.vectors = X;
+  return level;
+}
+
+// Small n: Φ from its action on I, every eigenpair.
+Level dense_level(const SparseMonodromy& phi, Eigen::Index keep) {
+  Level level;
+  level.steps = phi.steps();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(phi.dimension(), phi.dimension());
+  level.products = phi.apply(M).products;
+  level.applications = phi.dimension();
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(M);
+  if (eig.info() != Eigen::Success) throw NumericalError("the dense eigensolver did not converge");
+  level.multipliers = eig.eigenvalues();
+  level.vectors = eig.eigenvectors().colwise().normalized();
+  return sorted(std::move(level), keep);
+}
+
+// Large n: implicitly restarted Arnoldi for `want` values of largest modulus.
+Level arnoldi_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index subspace,
+                    const Eigen::VectorXd& start, const LeadingExponentOptions& options) {
+  MonodromyOperator op(phi);
+  Spectra::GenEigsSolver<MonodromyOperator> solver(op, want, subspace);
+  if (start.size() == phi.dimension() && start.norm() > 0.0)
+    solver.init(start.data());
+  else
+    solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.ritz_tolerance,
+                 Spectra::SortRule::LargestMagn);
+  Level level;
+  level.steps = phi.steps();
+  level.complete = solver.info() == Spectra::CompInfo::Successful;
+  level.multipliers = solver.eigenvalues();
+  level.vectors = solver.eigenvectors(level.multipliers.size()).colwise().normalized();
+  level.applications = op.applications;
+  level.products = op.products;
+  return sorted(std::move(level), want);
+}
+
+// A multiplier below this fraction of the largest one is noise of the action's rounding (an
+// exponent of a stiff mode, e^{-48π} beside 1): dropped, with a warning. Those between it and
+// `steering_resolution` are returned with their honest (residual-dominated) error estimates but do
+// not steer the step doubling, whose differences they would fill with rounding noise.
+constexpr double noise_resolution = 1e-14, steering_resolution = 1e-6;
+
+// The values of a level above the noise, at most K of them, the conjugate of a pair cut by K
+// included.
+Eigen::Index returned_count(const Eigen::VectorXcd& mu, Eigen::Index K) {
+  Eigen::Index resolved = 0;
+  while (resolved < mu.size() && std::abs(mu[resolved]) > noise_resolution * std::abs(mu[0]))
+    ++resolved;
+  if (resolved <= K) return resolved;
+  const std::complex<double> last = mu[K - 1], next = mu[K];
+  const bool cut = last.imag() != 0.0 && std::abs(next - std::conj(last)) <= 1e-8 * std::abs(last);
+  return cut ? K + 1 : K;
+}
+
+// ln(μ_i / ν_j) for the ν_j of `other` nearest to μ_i (through the ratio: no branch jump), P
+// times the exponent difference; infinite when `other` is empty.
+std::complex<double> log_ratio_to_nearest(const Eigen::VectorXcd& mu, Eigen::Index i,
+                                          const Eigen::VectorXcd& other) {
+  std::complex<double> best(INFINITY, 0.0);
+  for (Eigen::Index j = 0; j < other.size(); ++j) {
+    const std::complex<double> r = std::log(mu[i] / other[j]);
+    if (std::abs(r) < std::abs(best)) best = r;
+  }
+  return best;
+}
+
+// The rule is time-symmetric (its error expands in h⁴, h⁶, …), so one Richardson step on the
+// log-multipliers of N and 2N steps leaves O(h⁶): ln μ_R = ln μ_2N + ln(μ_2N / μ_N) / 15.
+constexpr double richardson_divisor = 15.0;
+
+// ‖Φ x − μ x‖ / (|μ| ‖x‖) of each pair, Φ applied once to the block [Re X, Im X].
+Eigen::VectorXd residuals(const SparseMonodromy& phi, const Level& level, Eigen::Index count,
+                          long& applications, long& products) {
+  const Eigen::Index n = phi.dimension();
+  Eigen::MatrixXd block(n, 2 * count);
+  block.leftCols(count) = level.vectors.leftCols(count).real();
+  block.rightCols(count) = level.vectors.leftCols(count).imag();
+  products += phi.apply(block).products;
+  applications += 2 * count;
+  Eigen::VectorXd r(count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Eigen::VectorXcd image =
+        block.col(i).cast<std::complex<double>>() +
+        std::complex<double>(0.0, 1.0) * block.col(count + i).cast<std::complex<double>>();
+    const std::complex<double> mu = level.multipliers[i];
+    r[i] =
+        (image - mu * level.vectors.col(i)).norm() / (std::abs(mu) * level.vectors.col(i).norm());
+  }
+  return r;
+}
+
+int first_steps(const SparsePeriodicMatrix& A, const LeadingExponentOptions& options) {
+  if (options.steps > 0) return options.steps;
+  if (options.initial_steps > 0) return options.initial_steps;
+  // Four steps a period of the highest harmonic: the expmv sub-steps take care of the norm, so
+  // h·‖A‖ needs no bound here, and a coarse first level costs little (on the rotated test system
+  // of 20000 states, 4 → 8 steps took 4.6 s where 8 → 16 took 7.6 s, both to 1e-13).
+  return std::max(4, 4 * A.highest_order());
+}
+
+}  // namespace
+
+bool LeadingExponentOptions::is_valid(std::string* why) const {
+  return OptionsCheck(why)
+      .require(count >= 1, "count", "must be at least 1")
+      .require(subspace == 0 || subspace >= count + 3, "subspace",
+               "must be 0 or at least count + 3")
+      .require(std::isfinite(tolerance) && tolerance > 0.0, "tolerance",
+               "must be a finite number > 0")
+      .require(std::isfinite(ritz_tolerance) && ritz_tolerance > 0.0, "ritz_tolerance",
+               "must be a finite number > 0")
+      .require(steps >= 0, "steps", "must be 0 (automatic) or positive")
+      .require(initial_steps >= 0, "initial_steps", "must be 0 (automatic) or positive")
+      .require(max_steps >= 1, "max_steps", "must be at least 1")
+      .require(max_restarts >= 1, "max_restarts", "must be at least 1")
+      .require(threads >= 0, "threads", "must be 0 (all cores) or positive")
+      .ok();
+}
+
+std::string LeadingExponentResult::brief_report() const {
+  return status_report() + ": " + std::to_string(count) + " leading exponents of " +
+         std::to_string(dimension) + ", " + std::to_string(steps) + " steps, " +
+         std::to_string(operator_applications) + " applications of the monodromy, error estimate " +
+         format_number(error_estimate);
+}
+
+LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
+                                        const LeadingExponentOptions& options) {
+  require_valid(options);
+  const Eigen::Index n = A.rows();
+  if (n == 0) throw InputError("", "A", "is empty");
+  const Eigen::Index K = std::min<Eigen::Index>(options.count, n);
+  const Eigen::Index want = std::min<Eigen::Index>(K + 1, n);  // one more: a cut pair shows
+  const bool dense = n < dense_below || want + 2 > n;
+  const Eigen::Index subspace = options.subspace > 0
+                                    ? std::min<Eigen::Index>(options.subspace, n)
+                                    : std::min<Eigen::Index>(std::max(2 * want + 1, want + 12), n);
+  const double P = A.period();
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+
+  LeadingExponentResult result;
+  result.period = P;
+  result.dimension = n;
+  auto solve = [&](int steps, const Eigen::VectorXd& start) {
+    const SparseMonodromy phi(A, steps, threads);
+    Level level =
+        dense ? dense_level(phi, want) : arnoldi_level(phi, want, subspace, start, options);
+    result.operator_applications += level.applications;
+    result.sparse_products += level.products;
+    return level;
+  };
+  auto start_from = [&](const Level& level) {
+    Eigen::VectorXd v = level.vectors.real().rowwise().sum() + level.vectors.imag().rowwise().sum();
+    return Eigen::VectorXd(v);
+  };
+
+  // Each level's change against the one before, per value.
+  auto measure_change = [&](Level& level, const Level* before) {
+    level.change.setConstant(level.multipliers.size(), INFINITY);
+    if (before)
+      for (Eigen::Index i = 0; i < level.multipliers.size(); ++i)
+        level.change[i] = std::abs(log_ratio_to_nearest(level.multipliers, i, before->multipliers));
+  };
+  // The extrapolation is taken for a value whose change shrank at least 10 times since the level
+  // before (16 in the asymptotic range of an h⁴ error), and not for the others (a cluster of
+  // nearly equal multipliers, which moves like the root of the error, or a first pair of levels).
+  auto asymptotic = [&](const Level& finer, const Level& coarser, Eigen::Index i) {
+    if (options.steps > 0 || !std::isfinite(finer.change[i])) return false;
+    Eigen::Index nearest = 0;
+    for (Eigen::Index j = 1; j < coarser.multipliers.size(); ++j)
+      if (std::abs(coarser.multipliers[j] - finer.multipliers[i]) <
+          std::abs(coarser.multipliers[nearest] - finer.multipliers[i]))
+        nearest = j;
+    return coarser.change.size() > nearest && coarser.change[nearest] >= 10.0 * finer.change[i];
+  };
+  // The per-value discretization estimate (1/s) of what is returned.
+  auto value_estimate = [&](const Level& finer, const Level& coarser, Eigen::Index i) {
+    return finer.change[i] / P / (asymptotic(finer, coarser, i) ? richardson_divisor : 1.0);
+  };
+
+  Level current = solve(first_steps(A, options), Eigen::VectorXd());
+  measure_change(current, nullptr);
+  Level finer = solve(2 * current.steps, start_from(current));
+  measure_change(finer, &current);
+  Eigen::Index count = returned_count(finer.multipliers, K);
+  // Over the values that steer (see steering_resolution); NaN-safe: anything not finite is ∞.
+  auto estimate_of = [&](const Level& coarser, const Level& fine) {
+    double worst = 0.0, scale = 1.0 / P;
+    for (Eigen::Index i = 0; i < count; ++i) {
+      if (std::abs(fine.multipliers[i]) < steering_resolution * std::abs(fine.multipliers[0]))
+        break;
+      const double d = value_estimate(fine, coarser, i);
+      worst = std::isfinite(d) ? std::max(worst, d) : INFINITY;
+      scale = std::max(scale, std::abs(std::log(fine.multipliers[i])) / P);
+    }
+    return worst / scale;
+  };
+  double estimate = estimate_of(current, finer);
+  if (options.progress) options.progress({finer.steps, result.operator_applications, estimate});
+  while (options.steps == 0 && !(estimate <= options.tolerance) &&
+         2 * finer.steps <= options.max_steps) {
+    current = std::move(finer);
+    finer = solve(2 * current.steps, start_from(current));
+    measure_change(finer, &current);
+    count = returned_count(finer.multipliers, K);
+    estimate = estimate_of(current, finer);
+    if (options.progress) options.progress({finer.steps, result.operator_applications, estimate});
+  }
+  // With a fixed step count the coarser level is the result and the finer one the estimate.
+  const Level& kept = options.steps > 0 ? current : finer;
+  count = std::min(count, kept.multipliers.size());
+
+  const SparseMonodromy phi(A, kept.steps, threads);
+  result.residuals =
+      residuals(phi, kept, count, result.operator_applications, result.sparse_products);
+  result.count = static_cast<int>(count);
+  result.steps = kept.steps;
+  result.log_multipliers.resize(count);
+  Eigen::VectorXd differences(count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const std::complex<double> step =
+        options.steps > 0 ? log_ratio_to_nearest(kept.multipliers, i, finer.multipliers)
+                          : log_ratio_to_nearest(kept.multipliers, i, current.multipliers);
+    const bool extrapolated = asymptotic(finer, current, i);
+    result.log_multipliers[i] =
+        std::log(kept.multipliers[i]) + (extrapolated ? step / richardson_divisor : 0.0);
+    differences[i] = std::abs(step) / P / (extrapolated ? richardson_divisor : 1.0);
+  }
+  result.multipliers = result.log_multipliers.array().exp();
+  result.log_multipliers = result.multipliers.array().log();  // the imaginary part in (−π, π]
+  result.exponents = result.log_multipliers / P;
+  result.absolute_errors.resize(count);
+  double scale = 1.0 / P;
+  for (Eigen::Index i = 0; i < count; ++i)
+    scale = std::max(scale, std::abs(result.exponents[i]));
+  for (Eigen::Index i = 0; i < count; ++i) {
+    result.absolute_errors[i] = differences[i] + result.residuals[i] / P;
+    result.converged_values.push_back(result.absolute_errors[i] <= options.tolerance * scale);
+  }
+  result.absolute_error_estimate =
+      result.absolute_errors.size() ? result.absolute_errors.maxCoeff() : 0.0;
+  result.error_estimate = result.absolute_error_estimate / scale;
+  if (!current.complete || !finer.complete)
+    result.warn("Arnoldi did not converge every Ritz value within " +
+                    std::to_string(options.max_restarts) + " restarts",
+                Status::not_converged);
+  if (count < K)
+    result.warn(std::to_string(K - count) + " of the " + std::to_string(K) +
+                    " values requested are below " + format_number(noise_resolution) +
+                    " of the largest multiplier, where the monodromy's action resolves nothing "
+                    "(a stiff system: the dense route resolves them)",
+                Status::not_converged);
+  if (std::count(result.converged_values.begin(), result.converged_values.end(), false) > 0)
+    result.warn("some values miss the tolerance (see their error estimates)",
+                Status::not_converged);
+  if (!(result.error_estimate <= options.tolerance))
+    result.warn("error estimate " + format_number(result.error_estimate) + " above the tolerance " +
+                    format_number(options.tolerance) + " at " + std::to_string(finer.steps) +
+                    " steps (max_steps " + std::to_string(options.max_steps) + ")",
+                Status::not_converged);
+  return result;
+}
+
+}  // namespace floquet

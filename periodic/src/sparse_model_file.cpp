@@ -1,0 +1,116 @@
+#include "floquet/sparse_model_file.hpp"
+
+#include <map>
+#include <vector>
+
+#include "floquet/errors.hpp"
+#include "floquet/internal/yaml_reader.hpp"
+#include "floquet/matrix_market.hpp"
+#include "floquet/model_file.hpp"
+
+namespace floquet {
+namespace {
+
+const std::string format_tag = "floquet-model/1";
+
+class SparseModelReader : public detail::YamlReader {
+ public:
+  using YamlReader::YamlReader;
+
+  SparseModel model(const YAML::Node& root) const {
+    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
+    if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
+    if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
+    const std::string format = text(root["format"], "format");
+    if (format != format_tag)
+      fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
+    require_keys(root, "",
+                 {"format", "name", "period", "omega", "parameters", "states", "inputs", "outputs",
+                  "A", "B", "C", "cost"});
+    SparseModel m;
+    if (root["name"]) m.name = text(root["name"], "name");
+    m.period = period(root, m.omega);
+    if (!root["A"]) fail(root, "A", "missing");
+    m.A = state_matrix(root["A"], m.period);
+    return m;
+  }
+
+ private:
+  // A's harmonic form, each matrix sparse.
+  SparsePeriodicMatrix state_matrix(const YAML::Node& node, double period) const {
+    if (!node.IsMap() || node["samples"] || node["interpolation"])
+      fail(node, "A", "the sparse route takes the form {constant, harmonics}");
+    require_keys(node, "A", {"constant", "harmonics"});
+    if (!node["constant"]) fail(node, "A.constant", "missing (the period average is required)");
+    const SparseRowMatrix constant = sparse(node["constant"], "A.constant");
+    if (constant.rows() != constant.cols())
+      fail(node["constant"], "A.constant",
+           "must be square, got " + std::to_string(constant.rows()) + "x" +
+               std::to_string(constant.cols()));
+    std::vector<SparseHarmonic> terms;
+    if (node["harmonics"]) {
+      const YAML::Node list = node["harmonics"];
+      if (!list.IsSequence()) fail(list, "A.harmonics", "expected a list, got " + kind(list));
+      std::map<int, std::size_t> orders;
+      for (std::size_t k = 0; k < list.size(); ++k)
+        terms.push_back(
+            term(list[k], "A.harmonics[" + std::to_string(k) + "]", constant.rows(), k, orders));
+    }
+    return SparsePeriodicMatrix::harmonic(period, constant, terms);
+  }
+
+  SparseHarmonic term(const YAML::Node& node, const std::string& where, Eigen::Index n,
+                      std::size_t k, std::map<int, std::size_t>& orders) const {
+    require_keys(node, where, {"order", "cos", "sin"});
+    if (!node["order"]) fail(node, where + ".order", "missing");
+    SparseHarmonic h;
+    h.order = integer(node["order"], where + ".order");
+    if (h.order <= 0)
+      fail(node["order"], where + ".order",
+           "must be a positive integer, got " + std::to_string(h.order));
+    if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
+      fail(node["order"], where + ".order",
+           "order " + std::to_string(h.order) + " already given in harmonics[" +
+               std::to_string(it->second) + "]");
+    for (const char* part : {"cos", "sin"}) {
+      if (!node[part]) continue;
+      SparseRowMatrix M = sparse(node[part], where + "." + part);
+      if (M.rows() != n || M.cols() != n)
+        fail(node[part], where + "." + part,
+             "expected " + std::to_string(n) + "x" + std::to_string(n) + ", got " +
+                 std::to_string(M.rows()) + "x" + std::to_string(M.cols()));
+      (std::string(part) == "cos" ? h.cos : h.sin) = std::move(M);
+    }
+    return h;
+  }
+
+  // {matrix-market: FILE} read sparse, or an inline matrix converted.
+  SparseRowMatrix sparse(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsMap()) return matrix(node, field).sparseView(1.0, 0.0);
+    require_keys(node, field, {"matrix-market"});
+    if (!node["matrix-market"]) fail(node, field + ".matrix-market", "missing");
+    const std::filesystem::path mtx = base_ / text(node["matrix-market"], field + ".matrix-market");
+    try {
+      return read_sparse_matrix_market(mtx);
+    } catch (const InputError& e) {
+      fail(node["matrix-market"], field + ".matrix-market", e.what());
+    }
+  }
+};
+
+}  // namespace
+
+SparseModel load_sparse_model(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::string text = detail::read_input_file(path);
+  const YAML::Node root = detail::parse_yaml(text, file);
+  if (root.IsMap() && root["parameters"]) {
+    // Expressions of parameters are evaluated by the dense reader, at the defaults; such models
+    // are small (every entry is written out in the file).
+    const Model dense = load_model(path);
+    return {dense.name, dense.period, dense.omega, SparsePeriodicMatrix::from_dense(dense.A)};
+  }
+  return SparseModelReader(file, path.parent_path()).model(root);
+}
+
+}  // namespace floquet

@@ -1,0 +1,159 @@
+#include "floquet/sparse_periodic_matrix.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "floquet/constants.hpp"
+#include "floquet/errors.hpp"
+#include "floquet/format.hpp"
+
+namespace floquet {
+namespace {
+
+std::string shape(const SparseRowMatrix& m) {
+  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+}
+
+void require_term(const SparseRowMatrix& m, Eigen::Index n, const std::string& field) {
+  if (m.rows() != n || m.cols() != n)
+    throw InputError(
+        "", field, "expected " + std::to_string(n) + "x" + std::to_string(n) + ", got " + shape(m));
+  for (Eigen::Index k = 0; k < m.nonZeros(); ++k)
+    if (!std::isfinite(m.valuePtr()[k])) throw InputError("", field, "has non-finite entries");
+}
+
+// The values of m placed on `pattern` (compressed), which contains m's pattern: both have their
+// columns sorted within each row, so one merge per row finds every position.
+Eigen::VectorXd values_on(const SparseRowMatrix& pattern, const SparseRowMatrix& m) {
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(pattern.nonZeros());
+  if (m.size() == 0) return values;
+  const auto* outer = pattern.outerIndexPtr();
+  const auto* columns = pattern.innerIndexPtr();
+  for (Eigen::Index i = 0; i < m.outerSize(); ++i) {
+    auto position = outer[i];
+    for (SparseRowMatrix::InnerIterator it(m, i); it; ++it) {
+      while (columns[position] < it.col())
+        ++position;
+      values[position] += it.value();
+    }
+  }
+  return values;
+}
+
+double one_norm(const SparseRowMatrix& m) {
+  if (m.size() == 0) return 0.0;
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(m.cols());
+  for (Eigen::Index i = 0; i < m.outerSize(); ++i)
+    for (SparseRowMatrix::InnerIterator it(m, i); it; ++it)
+      sums[it.col()] += std::abs(it.value());
+  return sums.size() ? sums.maxCoeff() : 0.0;
+}
+
+}  // namespace
+
+SparsePeriodicMatrix SparsePeriodicMatrix::harmonic(double period, const SparseRowMatrix& constant,
+                                                    const std::vector<SparseHarmonic>& terms) {
+  if (!std::isfinite(period) || period <= 0.0)
+    throw InputError("", "period", "must be a finite number > 0, got " + format_number(period, 6));
+  const Eigen::Index n = constant.rows();
+  if (constant.cols() != n)
+    throw InputError("", "A.constant", "must be square, got " + shape(constant));
+  require_term(constant, n, "A.constant");
+  std::map<int, const SparseHarmonic*> by_order;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const std::string where = "A.harmonics[" + std::to_string(k) + "]";
+    if (terms[k].order <= 0) throw InputError("", where + ".order", "must be a positive integer");
+    if (!by_order.emplace(terms[k].order, &terms[k]).second)
+      throw InputError("", where + ".order",
+                       "order " + std::to_string(terms[k].order) + " repeated");
+    if (terms[k].cos.size()) require_term(terms[k].cos, n, where + ".cos");
+    if (terms[k].sin.size()) require_term(terms[k].sin, n, where + ".sin");
+  }
+  SparsePeriodicMatrix A;
+  A.period_ = period;
+  // The union pattern: the sum of the terms' patterns with all values 1 (no cancellation).
+  auto ones = [](const SparseRowMatrix& m) {
+    SparseRowMatrix p = m;
+    std::fill(p.valuePtr(), p.valuePtr() + p.nonZeros(), 1.0);
+    return p;
+  };
+  SparseRowMatrix pattern = ones(constant);
+  for (const auto& [order, term] : by_order) {
+    if (term->cos.size()) pattern += ones(term->cos);
+    if (term->sin.size()) pattern += ones(term->sin);
+  }
+  pattern.makeCompressed();
+  A.pattern_ = std::move(pattern);
+  A.constant_ = values_on(A.pattern_, constant);
+  for (const auto& [order, term] : by_order) {
+    A.orders_.push_back(order);
+    A.cos_.push_back(values_on(A.pattern_, term->cos));
+    A.sin_.push_back(values_on(A.pattern_, term->sin));
+  }
+  return A;
+}
+
+SparsePeriodicMatrix SparsePeriodicMatrix::from_dense(const PeriodicMatrix& A) {
+  if (!A.has_harmonic_series())
+    throw InputError("", "A",
+                     "the sparse route takes a harmonic series (constant/harmonics or "
+                     "trigonometric samples)");
+  std::vector<SparseHarmonic> terms;
+  for (const Harmonic& h : A.harmonics())
+    terms.push_back({h.order, h.cos.sparseView(1.0, 0.0), h.sin.sparseView(1.0, 0.0)});
+  return harmonic(A.period(), A.constant_term().sparseView(1.0, 0.0), terms);
+}
+
+double SparsePeriodicMatrix::mean_trace() const {
+  double trace = 0.0;
+  const auto* outer = pattern_.outerIndexPtr();
+  const auto* columns = pattern_.innerIndexPtr();
+  for (Eigen::Index i = 0; i < pattern_.outerSize(); ++i)
+    for (auto position = outer[i]; position < outer[i + 1]; ++position)
+      if (columns[position] == i) trace += constant_[position];
+  return trace;
+}
+
+double SparsePeriodicMatrix::norm_bound() const {
+  SparseRowMatrix term = pattern_;
+  auto norm_of = [&](const Eigen::VectorXd& values) {
+    Eigen::Map<Eigen::VectorXd>(term.valuePtr(), term.nonZeros()) = values;
+    return one_norm(term);
+  };
+  double bound = norm_of(constant_);
+  for (std::size_t k = 0; k < orders_.size(); ++k)
+    bound += norm_of(cos_[k]) + norm_of(sin_[k]);
+  return bound;
+}
+
+void SparsePeriodicMatrix::combination(std::span<const double> times,
+                                       std::span<const double> weights,
+                                       SparseRowMatrix& out) const {
+  if (out.nonZeros() != pattern_.nonZeros() || out.rows() != pattern_.rows()) out = pattern_;
+  Eigen::Map<Eigen::VectorXd> values(out.valuePtr(), out.nonZeros());
+  double total = 0.0;
+  for (double w : weights)
+    total += w;
+  values = total * constant_;
+  const double omega = 2.0 * pi / period_;
+  for (std::size_t k = 0; k < orders_.size(); ++k) {
+    double c = 0.0, s = 0.0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const double phase = orders_[k] * omega * times[i];
+      c += weights[i] * std::cos(phase);
+      s += weights[i] * std::sin(phase);
+    }
+    values += c * cos_[k] + s * sin_[k];
+  }
+}
+
+SparseRowMatrix SparsePeriodicMatrix::at(double t) const {
+  SparseRowMatrix out;
+  const double times[] = {t}, weights[] = {1.0};
+  combination(times, weights, out);
+  return out;
+}
+
+}  // namespace floquet

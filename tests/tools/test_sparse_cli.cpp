@@ -1,0 +1,106 @@
+// `floquet exponents --leading K` and the automatic sparse route, end to end on generated models
+// with exactly known exponents (make_sparse_model).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <complex>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using floquet::testing::CliRun;
+using floquet::testing::run_cli;
+using floquet::testing::TemporaryFolder;
+
+// The complex list under "key" in a JSON text ([[re, im], ...]).
+std::vector<std::complex<double>> complex_list(const std::string& json, const std::string& key) {
+  std::vector<std::complex<double>> values;
+  const auto start = json.find("\"" + key + "\": [");
+  if (start == std::string::npos) return values;
+  const auto stop = json.find("]]", start);
+  const std::string list = json.substr(start, stop - start + 2);
+  const std::regex pair("\\[([-+0-9.eE]+), ([-+0-9.eE]+)\\]");
+  for (std::sregex_iterator it(list.begin(), list.end(), pair), end; it != end; ++it)
+    values.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+  return values;
+}
+
+// A generated model in a temporary folder.
+struct GeneratedModel {
+  TemporaryFolder folder;
+  std::string model, exact;
+  explicit GeneratedModel(int n) {
+    const CliRun made = run_cli(MAKE_SPARSE_MODEL, {std::to_string(n), folder.path().string()});
+    EXPECT_EQ(made.exit_code, 0) << made.err;
+    model = (folder.path() / "model.yaml").string();
+    exact = floquet::testing::slurp(folder.path() / "exact.json");
+  }
+};
+
+TEST(SparseCli, LeadingExponentsMatchTheExactOnesWithTheDocumentedKeys) {
+  const GeneratedModel g(3000);
+  const CliRun r = run_cli(FLOQUET_CLI, {"exponents", g.model, "--leading", "6", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"n\": 3000", "\"leading\": 6", "\"method\": \"sparse-cf4-arnoldi\"",
+                          "\"converged\": true", "\"converged_values\": [", "\"error_estimate\": ",
+                          "\"multipliers\": ", "\"absolute_errors\": ", "\"residuals\": "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  std::string flags = r.out.substr(r.out.find("\"converged_values\""));
+  flags = flags.substr(0, flags.find(']'));
+  EXPECT_EQ(flags.find("false"), std::string::npos) << flags;
+  int trues = 0;
+  for (auto at = flags.find("true"); at != std::string::npos; at = flags.find("true", at + 1))
+    ++trues;
+  EXPECT_EQ(trues, 6) << flags;
+  const auto got = complex_list(r.out, "exponents");
+  const auto exact = complex_list(g.exact, "exponents");
+  ASSERT_EQ(got.size(), 6u) << r.out;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_LT(std::abs(got[i] - exact[i]), 1e-8 * std::abs(exact[i])) << i;
+}
+
+TEST(SparseCli, ModelsAboveTwoThousandStatesTakeTheSparseRouteAndSaySo) {
+  const GeneratedModel g(2400);
+  const CliRun r = run_cli(FLOQUET_CLI, {"exponents", g.model});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("n = 2400: the 10 leading exponents by the sparse route"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("leading 10"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-0.1 + 0.4i"), std::string::npos) << r.out;
+}
+
+TEST(SparseCli, BadRequestsAndFilesExitTwoWithOneLineAndNoOutput) {
+  const GeneratedModel g(200);
+  const std::vector<std::vector<std::string>> requests = {
+      {"exponents", g.model, "--leading", "0"},
+      {"exponents", g.model, "--leading", "4", "--plot", "x.png"},
+      {"exponents", g.model, "--leading", "4", "--method", "magnus4"},
+      {"exponents", g.model, "--leading", "4", "--set", "a=1"}};
+  for (const auto& request : requests) {
+    const CliRun r = run_cli(FLOQUET_CLI, request);
+    EXPECT_EQ(r.exit_code, 2) << request[3] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.err.rfind("floquet: error: ", 0), 0u) << r.err;
+  }
+  // A broken entry in a Matrix Market file: the model file, the key and the .mtx line.
+  {
+    const auto mtx = g.folder.path() / "C1.mtx";
+    std::string text = floquet::testing::slurp(mtx);
+    const auto first_entry = text.find('\n', text.find('\n') + 1) + 1;  // after banner and sizes
+    text.replace(first_entry, text.find('\n', first_entry) - first_entry, "1 x 2");
+    std::ofstream(mtx) << text;
+    const CliRun r = run_cli(FLOQUET_CLI, {"exponents", g.model, "--leading", "4"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("A.harmonics[0].cos.matrix-market"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("C1.mtx:3: bad entry '1 x 2'"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace

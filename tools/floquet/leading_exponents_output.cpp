@@ -1,0 +1,135 @@
+#include "leading_exponents_output.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "floquet/errors.hpp"
+#include "floquet/input_limits.hpp"
+#include "json_values.hpp"
+#include "json_writer.hpp"
+#include "progress_bar.hpp"
+#include "unconverged.hpp"
+
+namespace floquet::cli {
+namespace {
+
+std::string complex_text(std::complex<double> z, int digits) {
+  char buffer[96];
+  if (z.imag() == 0.0)
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, z.real());
+  else
+    std::snprintf(buffer, sizeof buffer, "%.*g %c %.*gi", digits, z.real(),
+                  z.imag() < 0 ? '-' : '+', digits, std::abs(z.imag()));
+  return buffer;
+}
+
+void print_table(const SparseModel& model, const LeadingExponentResult& r, double tolerance) {
+  std::printf("model: %s (n = %ld, %ld nonzeros, period = %.10g s)\n",
+              model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
+              static_cast<long>(model.A.nonzeros()), r.period);
+  std::printf(
+      "method: sparse (commutator-free Magnus-4 + Arnoldi), leading %d, steps: %d, "
+      "applications of the monodromy: %ld, error estimate: %.2e (tolerance %.1e)%s\n\n",
+      r.count, r.steps, r.operator_applications, r.error_estimate, tolerance,
+      r.converged() ? "" : "  NOT CONVERGED");
+  std::printf("  %3s  %-36s %-18s %-40s %-10s %s\n", "#", "multiplier", "|multiplier|",
+              "exponent (1/s)", "error", "converged");
+  for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
+    std::printf("  %3ld  %-36s %-18.10g %-40s %-10.1e %s\n", static_cast<long>(i + 1),
+                complex_text(r.multipliers[i], 12).c_str(), std::abs(r.multipliers[i]),
+                complex_text(r.exponents[i], 14).c_str(), r.absolute_errors[i],
+                r.converged_values[static_cast<std::size_t>(i)] ? "yes" : "no");
+}
+
+std::string leading_json(const SparseModel& model, const LeadingExponentResult& r,
+                         double tolerance) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("model").value(model.name);
+  w.key("n").value(static_cast<long long>(r.dimension));
+  w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
+  w.key("period").value(r.period);
+  w.key("method").value("sparse-cf4-arnoldi");
+  w.key("leading").value(r.count);
+  w.key("steps").value(r.steps);
+  w.key("operator_applications").value(static_cast<long long>(r.operator_applications));
+  w.key("sparse_products").value(static_cast<long long>(r.sparse_products));
+  w.key("error_estimate").value(r.error_estimate);
+  w.key("absolute_error_estimate").value(r.absolute_error_estimate);
+  w.key("tolerance").value(tolerance);
+  w.key("converged").value(r.converged());
+  w.key("converged_values").begin_array();
+  for (bool c : r.converged_values)
+    w.value(c);
+  w.end_array();
+  w.key("multipliers");
+  write_complex_list(w, r.multipliers);
+  w.key("log_multipliers");
+  write_complex_list(w, r.log_multipliers);
+  w.key("exponents");
+  write_complex_list(w, r.exponents);
+  w.key("absolute_errors").begin_array();
+  for (double e : r.absolute_errors)
+    w.value(e);
+  w.end_array();
+  w.key("residuals").begin_array();
+  for (double e : r.residuals)
+    w.value(e);
+  w.end_array();
+  w.key("warnings");
+  write_string_list(w, r.warnings);
+  w.end_object();
+  return w.str() + "\n";
+}
+
+}  // namespace
+
+std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path) {
+  try {
+    // Bounded and only for regular files (a FIFO or a device is left to the dense reader's
+    // message).
+    const std::string text = input_limits::read_file(path, "model file");
+    if (text.find("matrix-market") == std::string::npos) return std::nullopt;
+    SparseModel model = load_sparse_model(path);
+    if (model.A.rows() > automatic_leading_dimension) return model;
+  } catch (const InputError&) {
+    // not for the sparse reader: the dense route reads the file and says what is wrong
+  }
+  return std::nullopt;
+}
+
+int run_leading_exponents(const SparseModel& model, const LeadingRequest& request) {
+  LeadingExponentOptions options;
+  options.count = request.count;
+  options.subspace = request.subspace;
+  options.initial_steps = request.initial_steps;
+  options.tolerance = request.tolerance;
+  options.steps = request.steps;
+  options.max_steps = request.max_steps;
+  const auto start = std::chrono::steady_clock::now();
+  options.progress = [&](const LeadingExponentProgress& p) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (seconds < 1.0) return;
+    if (p.error_estimate < 0.0)
+      std::fprintf(stderr, "floquet: %d steps, %ld applications of the monodromy, %.1f s\n",
+                   p.steps, p.operator_applications, seconds);
+    else
+      std::fprintf(stderr,
+                   "floquet: %d steps, %ld applications of the monodromy, %.1f s: error estimate "
+                   "%.1e (tolerance %.1e)\n",
+                   p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
+  };
+  const LeadingExponentResult result = leading_exponents(model.A, options);
+  if (request.json)
+    std::cout << leading_json(model, result, options.tolerance);
+  else
+    print_table(model, result, options.tolerance);
+  for (const std::string& warning : result.warnings)
+    std::cerr << "floquet: warning: " << warning << "\n";
+  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
+}
+
+}  // namespace floquet::cli

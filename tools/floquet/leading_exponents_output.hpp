@@ -1,0 +1,38 @@
+// `floquet exponents MODEL --leading K`: the K leading exponents of a large sparse model
+// (docs/sparse-models.md), printed as a table or as the JSON of `floquet exponents` with the
+// sparse route's extra keys.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "floquet/leading_exponents.hpp"
+#include "floquet/sparse_model_file.hpp"
+
+namespace floquet::cli {
+
+struct LeadingRequest {
+  int count = 10;
+  int subspace = 0;  // Krylov dimension, 0: automatic
+  int initial_steps = 0;
+  double tolerance = 1e-10;
+  int steps = 0;
+  int max_steps = 1 << 14;
+  bool json = false;
+  bool allow_unconverged = false;
+};
+
+// Above this dimension `floquet exponents` takes the sparse route without being asked: the dense
+// route's n×n factors per step would not fit (n = 2000: 32 MB each, hundreds of them).
+inline constexpr long automatic_leading_dimension = 2000;
+
+// The model read sparse when the file refers to Matrix Market files and its dimension exceeds
+// automatic_leading_dimension (then the dense route would not fit); nullopt otherwise, and for
+// any file the sparse reader does not take (the dense route then reads it and reports errors).
+std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path);
+
+// Computes and prints; returns the exit code (1 when not converged unless allowed).
+int run_leading_exponents(const SparseModel& model, const LeadingRequest& request);
+
+}  // namespace floquet::cli

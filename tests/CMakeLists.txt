@@ -88,7 +88,8 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableMeetsTheRequestWhereSixtyFourPhasesMiss
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning
   LeadingExponents.TwentyThousandStatesFromMatrixMarketFiles
-  LeadingExponents.AgreeWithTheDenseRouteOnARandomSparseModel)
+  LeadingExponents.AgreeWithTheDenseRouteOnACrowdedRotatedModel
+  LeadingExponents.BlockSubspaceIterationTakesOverWhenArnoldiStops)
 
 add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp tools/test_cli_edges.cpp
   tools/test_sparse_cli.cpp)
@@ -108,7 +109,8 @@ floquet_mark_slow(cli Cli.EveryBadModelExitsTwoWithOneLineNamingFileAndKey
   LqrCli.JohanssonExampleClosedLoopSolutionAndTableCheckedIndependently
   LqrCli.TwoPhasesMissTheClosedLoopAndSaySo LqrCli.BadInputExitsNonZeroWithOneLineAndNoOutput
   SparseCli.LeadingExponentsMatchTheExactOnesWithTheDocumentedKeys
-  SparseCli.ModelsAboveTwoThousandStatesTakeTheSparseRouteAndSaySo)
+  SparseCli.ModelsAboveTwoThousandStatesTakeTheSparseRouteAndSaySo
+  SparseCli.ABrokenFileOnTheAutomaticRouteGivesTheSparseReadersMessage)
 
 add_executable(test_vehicle
   vehicle/test_params.cpp

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <thread>
+
 #include <vector>
+#include "floquet/linalg/errors.hpp"
 
 namespace floquet::linalg {
 namespace {
@@ -48,12 +51,13 @@ TermNorms next_term(const SparseRowMatrix& G, double shift, double factor, Expmv
     parts[p] =
         term_rows(G, shift, factor, w.term, w.next, w.sum, bounds[p], bounds[p + 1] - bounds[p]);
   };
-  std::vector<std::thread> helpers;
-  for (int part = 1; part < threads; ++part)
-    helpers.emplace_back(run, part);
-  run(0);
-  for (auto& helper : helpers)
-    helper.join();
+  {
+    // jthread joins in its destructor, also when starting a later helper throws.
+    std::vector<std::jthread> helpers;
+    for (int part = 1; part < threads; ++part)
+      helpers.emplace_back(run, part);
+    run(0);
+  }
   TermNorms norms;
   for (const auto& p : parts)
     norms.term = std::max(norms.term, p.term), norms.sum = std::max(norms.sum, p.sum);
@@ -118,7 +122,12 @@ ExpmvInfo expmv_in_place(const SparseRowMatrix& G, const ShiftedNorm& norm, doub
                          const ExpmvOptions& options) {
   ExpmvInfo info;
   const double scaled = std::abs(t) * norm.norm1;
-  info.substeps = std::max(1, static_cast<int>(std::ceil(scaled / options.max_scaled_norm)));
+  const double substeps = std::max(1.0, std::ceil(scaled / options.max_scaled_norm));
+  if (!(substeps <= static_cast<double>(options.max_substeps)))
+    throw LinalgError("expmv: ‖t (G − μI)‖₁ = " + std::to_string(scaled) + " needs " +
+                      std::to_string(substeps) + " sub-steps, more than the cap of " +
+                      std::to_string(options.max_substeps));
+  info.substeps = static_cast<int>(substeps);
   const int threads =
       G.nonZeros() * std::max<Eigen::Index>(1, X.cols()) >= options.parallel_nonzeros
           ? std::max(1, options.threads)

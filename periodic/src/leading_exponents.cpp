@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <thread>
 
 #include "floquet/errors.hpp"
@@ -28,10 +29,13 @@ class MonodromyOperator {
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
     y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
-    products += phi_.apply(y).products;
+    const SparseMonodromyWork work = phi_.apply(y);
+    products += work.products;
+    exhausted = exhausted || work.terms_exhausted;
     ++applications;
   }
   mutable long products = 0, applications = 0;
+  mutable bool exhausted = false;
 
  private:
   const SparseMonodromy& phi_;
@@ -41,8 +45,9 @@ class MonodromyOperator {
 struct Level {
   int steps = 0;
   Eigen::VectorXcd multipliers;
-  Eigen::MatrixXcd vectors;  // unit columns
-  bool complete = true;      // every requested Ritz value converged
+  Eigen::MatrixXcd vectors;      // unit columns
+  bool complete = true;          // every requested Ritz value converged
+  bool terms_exhausted = false;  // some exponential's series hit its term cap
   // Per value: |ln μ_i − ln ν| for the nearest ν of the level before (∞ at the first level).
   Eigen::VectorXd change;
   long applications = 0, products = 0;
@@ -53,11 +58,20 @@ struct Level {
 std::vector<Eigen::Index> result_order(const Eigen::VectorXcd& mu) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(mu.size()));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
-  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    const double la = std::log(std::abs(mu[a])), lb = std::log(std::abs(mu[b]));
-    if (std::abs(la - lb) > 1e-12 * std::max({1.0, std::abs(la), std::abs(lb)})) return la > lb;
-    return mu[a].imag() > mu[b].imag();
-  });
+  // A strict order by modulus (NaN last), then each conjugate pair put positive imaginary part
+  // first: the pair's moduli differ only by rounding, so a tolerance in the comparison itself
+  // would not be a strict weak ordering.
+  auto key = [&](Eigen::Index i) {
+    const double m = std::abs(mu[i]);
+    return std::isnan(m) ? -1.0 : m;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return key(a) > key(b); });
+  for (std::size_t k = 0; k + 1 < order.size(); ++k) {
+    const std::complex<double> a = mu[order[k]], b = mu[order[k + 1]];
+    if (a.imag() < 0.0 && std::abs(b - std::conj(a)) <= 1e-10 * std::abs(a))
+      std::swap(order[k], order[k + 1]);
+  }
   return order;
 }
 
@@ -80,7 +94,9 @@ Level dense_level(const SparseMonodromy& phi, Eigen::Index keep) {
   Level level;
   level.steps = phi.steps();
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(phi.dimension(), phi.dimension());
-  level.products = phi.apply(M).products;
+  const SparseMonodromyWork work = phi.apply(M);
+  level.products = work.products;
+  level.terms_exhausted = work.terms_exhausted;
   level.applications = phi.dimension();
   Eigen::EigenSolver<Eigen::MatrixXd> eig(M);
   if (eig.info() != Eigen::Success) throw NumericalError("the dense eigensolver did not converge");
@@ -107,6 +123,7 @@ Level arnoldi_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index 
   level.vectors = solver.eigenvectors(level.multipliers.size()).colwise().normalized();
   level.applications = op.applications;
   level.products = op.products;
+  level.terms_exhausted = op.exhausted;
   return sorted(std::move(level), want);
 }
 
@@ -115,6 +132,59 @@ Level arnoldi_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index 
 // `steering_resolution` are returned with their honest (residual-dominated) error estimates but do
 // not steer the step doubling, whose differences they would fill with rounding noise.
 constexpr double noise_resolution = 1e-14, steering_resolution = 1e-6;
+
+// The fallback when Arnoldi does not converge: block subspace iteration with Rayleigh–Ritz
+// (Saad, "Numerical Methods for Large Eigenvalue Problems", 2nd ed., §5.2). The block of
+// `subspace` vectors is applied at once (one block product per sparse product), started from the
+// Ritz vectors Arnoldi did find and seeded random vectors, and iterated until the `want` leading
+// Ritz pairs have residuals ‖ΦXv − θXv‖ ≤ ritz_tolerance |θ| ‖Xv‖. It converges like
+// |μ_{subspace+1} / μ_want| per iteration: slower than Arnoldi, but without its restarts.
+Level subspace_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index subspace,
+                     const Level& partial, const LeadingExponentOptions& options) {
+  const Eigen::Index n = phi.dimension();
+  Eigen::MatrixXd start(n, subspace);
+  std::mt19937_64 random(1);
+  std::normal_distribution<double> normal;
+  for (Eigen::Index j = 0; j < subspace; ++j)
+    for (Eigen::Index i = 0; i < n; ++i)
+      start(i, j) = normal(random);
+  for (Eigen::Index j = 0; j < std::min(subspace / 2, partial.vectors.cols()); ++j)
+    start.col(j) = partial.vectors.col(j).real() + partial.vectors.col(j).imag();
+  Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(start).householderQ() *
+                      Eigen::MatrixXd::Identity(n, subspace);
+  Level level;
+  level.steps = phi.steps();
+  level.complete = false;
+  for (int iteration = 0; iteration < options.subspace_iterations; ++iteration) {
+    Eigen::MatrixXd Y = Q;
+    const SparseMonodromyWork work = phi.apply(Y);
+    level.products += work.products;
+    level.terms_exhausted = level.terms_exhausted || work.terms_exhausted;
+    level.applications += subspace;
+    Eigen::EigenSolver<Eigen::MatrixXd> small(Q.transpose() * Y);
+    if (small.info() != Eigen::Success)
+      throw NumericalError("subspace iteration: the Rayleigh quotient's eigenvalues failed");
+    Level ritz;
+    ritz.multipliers = small.eigenvalues();
+    ritz.vectors = small.eigenvectors();  // in the basis Q
+    ritz = sorted(std::move(ritz), want);
+    const Eigen::MatrixXcd X = Q.cast<std::complex<double>>() * ritz.vectors;
+    const Eigen::MatrixXcd image = Y.cast<std::complex<double>>() * ritz.vectors;
+    bool converged = true;
+    for (Eigen::Index i = 0; i < ritz.multipliers.size() && converged; ++i)
+      converged = (image.col(i) - ritz.multipliers[i] * X.col(i)).norm() <=
+                  options.ritz_tolerance * std::abs(ritz.multipliers[i]) * X.col(i).norm();
+    level.multipliers = ritz.multipliers;
+    level.vectors = X.colwise().normalized();
+    if (converged) {
+      level.complete = true;
+      break;
+    }
+    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Y).householderQ() *
+        Eigen::MatrixXd::Identity(n, subspace);
+  }
+  return level;
+}
 
 // The values of a level above the noise, at most K of them, the conjugate of a pair cut by K
 // included.
@@ -128,16 +198,24 @@ Eigen::Index returned_count(const Eigen::VectorXcd& mu, Eigen::Index K) {
   return cut ? K + 1 : K;
 }
 
-// ln(μ_i / ν_j) for the ν_j of `other` nearest to μ_i (through the ratio: no branch jump), P
-// times the exponent difference; infinite when `other` is empty.
-std::complex<double> log_ratio_to_nearest(const Eigen::VectorXcd& mu, Eigen::Index i,
-                                          const Eigen::VectorXcd& other) {
-  std::complex<double> best(INFINITY, 0.0);
+// The index of the ν_j of `other` nearest to μ_i by |ln(μ_i / ν_j)| (the exponent distance, P
+// times; through the ratio, so no branch jump), −1 when `other` is empty.
+Eigen::Index nearest_index(const Eigen::VectorXcd& mu, Eigen::Index i,
+                           const Eigen::VectorXcd& other) {
+  Eigen::Index best = -1;
+  double distance = INFINITY;
   for (Eigen::Index j = 0; j < other.size(); ++j) {
-    const std::complex<double> r = std::log(mu[i] / other[j]);
-    if (std::abs(r) < std::abs(best)) best = r;
+    const double d = std::abs(std::log(mu[i] / other[j]));
+    if (d < distance) best = j, distance = d;
   }
   return best;
+}
+
+// ln(μ_i / ν_j) for that nearest ν_j; infinite when `other` is empty.
+std::complex<double> log_ratio_to_nearest(const Eigen::VectorXcd& mu, Eigen::Index i,
+                                          const Eigen::VectorXcd& other) {
+  const Eigen::Index j = nearest_index(mu, i, other);
+  return j < 0 ? std::complex<double>(INFINITY, 0.0) : std::log(mu[i] / other[j]);
 }
 
 // The rule is time-symmetric (its error expands in h⁴, h⁶, …), so one Richardson step on the
@@ -168,10 +246,13 @@ Eigen::VectorXd residuals(const SparseMonodromy& phi, const Level& level, Eigen:
 int first_steps(const SparsePeriodicMatrix& A, const LeadingExponentOptions& options) {
   if (options.steps > 0) return options.steps;
   if (options.initial_steps > 0) return options.initial_steps;
+  // A piecewise-constant A: one step per piece is exact already (the doubling confirms it).
+  if (A.pieces() > 0) return A.pieces();
   // Four steps a period of the highest harmonic: the expmv sub-steps take care of the norm, so
   // h·‖A‖ needs no bound here, and a coarse first level costs little (on the rotated test system
   // of 20000 states, 4 → 8 steps took 4.6 s where 8 → 16 took 7.6 s, both to 1e-13).
-  return std::max(4, 4 * A.highest_order());
+  const long by_harmonic = 4L * A.highest_order();
+  return static_cast<int>(std::clamp<long>(by_harmonic, 4, std::max(1, options.max_steps / 2)));
 }
 
 }  // namespace
@@ -190,6 +271,8 @@ bool LeadingExponentOptions::is_valid(std::string* why) const {
       .require(max_steps >= 1, "max_steps", "must be at least 1")
       .require(max_restarts >= 1, "max_restarts", "must be at least 1")
       .require(threads >= 0, "threads", "must be 0 (all cores) or positive")
+      .require(subspace_iterations >= 0, "subspace_iterations",
+               "must be 0 (no fallback) or positive")
       .ok();
 }
 
@@ -205,6 +288,13 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   require_valid(options);
   const Eigen::Index n = A.rows();
   if (n == 0) throw InputError("", "A", "is empty");
+  // Beyond n/2 the Krylov basis is most of the space: the dense route is the one to use (it
+  // gives every exponent), and below dense_below Φ is formed here anyway.
+  if (n >= dense_below && options.count > n / 2)
+    throw InputError("", "count",
+                     "at most n/2 = " + std::to_string(n / 2) + " leading values of a " +
+                         std::to_string(n) + "-state model, got " + std::to_string(options.count) +
+                         " (the dense route gives every exponent)");
   const Eigen::Index K = std::min<Eigen::Index>(options.count, n);
   const Eigen::Index want = std::min<Eigen::Index>(K + 1, n);  // one more: a cut pair shows
   const bool dense = n < dense_below || want + 2 > n;
@@ -223,6 +313,15 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
     const SparseMonodromy phi(A, steps, threads);
     Level level =
         dense ? dense_level(phi, want) : arnoldi_level(phi, want, subspace, start, options);
+    if (!level.complete && options.subspace_iterations > 0) {
+      result.warn("Arnoldi did not converge within " + std::to_string(options.max_restarts) +
+                  " restarts at " + std::to_string(steps) +
+                  " steps; block subspace iteration was used");
+      const long arnoldi_applications = level.applications, arnoldi_products = level.products;
+      level = subspace_level(phi, want, subspace, level, options);
+      level.applications += arnoldi_applications;
+      level.products += arnoldi_products;
+    }
     result.operator_applications += level.applications;
     result.sparse_products += level.products;
     return level;
@@ -244,12 +343,11 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   // nearly equal multipliers, which moves like the root of the error, or a first pair of levels).
   auto asymptotic = [&](const Level& finer, const Level& coarser, Eigen::Index i) {
     if (options.steps > 0 || !std::isfinite(finer.change[i])) return false;
-    Eigen::Index nearest = 0;
-    for (Eigen::Index j = 1; j < coarser.multipliers.size(); ++j)
-      if (std::abs(coarser.multipliers[j] - finer.multipliers[i]) <
-          std::abs(coarser.multipliers[nearest] - finer.multipliers[i]))
-        nearest = j;
-    return coarser.change.size() > nearest && coarser.change[nearest] >= 10.0 * finer.change[i];
+    const Eigen::Index nearest = nearest_index(finer.multipliers, i, coarser.multipliers);
+    // The first level has no change (∞): its pair with the second is never extrapolated.
+    return nearest >= 0 && coarser.change.size() > nearest &&
+           std::isfinite(coarser.change[nearest]) &&
+           coarser.change[nearest] >= 10.0 * finer.change[i];
   };
   // The per-value discretization estimate (1/s) of what is returned.
   auto value_estimate = [&](const Level& finer, const Level& coarser, Eigen::Index i) {
@@ -276,7 +374,7 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   double estimate = estimate_of(current, finer);
   if (options.progress) options.progress({finer.steps, result.operator_applications, estimate});
   while (options.steps == 0 && !(estimate <= options.tolerance) &&
-         2 * finer.steps <= options.max_steps) {
+         2L * finer.steps <= options.max_steps) {
     current = std::move(finer);
     finer = solve(2 * current.steps, start_from(current));
     measure_change(finer, &current);
@@ -286,13 +384,20 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   }
   // With a fixed step count the coarser level is the result and the finer one the estimate.
   const Level& kept = options.steps > 0 ? current : finer;
-  count = std::min(count, kept.multipliers.size());
+  count = returned_count(kept.multipliers, K);
+  const Eigen::Index resolved_count = count;
+  for (Eigen::Index i = 0; i < kept.multipliers.size(); ++i)
+    if (!std::isfinite(std::abs(kept.multipliers[i])))
+      throw NumericalError(
+          "a multiplier is out of the double range (|Re ω|·P above about 700): the sparse route "
+          "applies Φ unscaled; use the dense route, or a shorter period");
 
   const SparseMonodromy phi(A, kept.steps, threads);
   result.residuals =
       residuals(phi, kept, count, result.operator_applications, result.sparse_products);
   result.count = static_cast<int>(count);
   result.steps = kept.steps;
+  const Level& other_level = options.steps > 0 ? finer : current;
   result.log_multipliers.resize(count);
   Eigen::VectorXd differences(count);
   for (Eigen::Index i = 0; i < count; ++i) {
@@ -302,9 +407,16 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
     const bool extrapolated = asymptotic(finer, current, i);
     result.log_multipliers[i] =
         std::log(kept.multipliers[i]) + (extrapolated ? step / richardson_divisor : 0.0);
-    differences[i] = std::abs(step) / P / (extrapolated ? richardson_divisor : 1.0);
+    // Fixed steps: |ω_N − ω_2N| is 15/16 of the N-step values' error in the asymptotic range of
+    // the h⁴ rule, so it is scaled up to that error.
+    differences[i] = std::abs(step) / P *
+                     (options.steps > 0 ? 16.0 / 15.0
+                      : extrapolated    ? 1.0 / richardson_divisor
+                                        : 1.0);
   }
   result.multipliers = result.log_multipliers.array().exp();
+  for (Eigen::Index i = 0; i < count; ++i)  // a real multiplier stays real (no 1e-16 i)
+    if (kept.multipliers[i].imag() == 0.0) result.multipliers[i].imag(0.0);
   result.log_multipliers = result.multipliers.array().log();  // the imaginary part in (−π, π]
   result.exponents = result.log_multipliers / P;
   result.absolute_errors.resize(count);
@@ -319,21 +431,31 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
       result.absolute_errors.size() ? result.absolute_errors.maxCoeff() : 0.0;
   result.error_estimate = result.absolute_error_estimate / scale;
   if (!current.complete || !finer.complete)
-    result.warn("Arnoldi did not converge every Ritz value within " +
-                    std::to_string(options.max_restarts) + " restarts",
+    result.warn("neither Arnoldi (" + std::to_string(options.max_restarts) +
+                    " restarts) nor block subspace iteration (" +
+                    std::to_string(options.subspace_iterations) +
+                    " iterations) converged every Ritz value",
                 Status::not_converged);
-  if (count < K)
-    result.warn(std::to_string(K - count) + " of the " + std::to_string(K) +
+  const bool all_found = kept.multipliers.size() >= std::min<Eigen::Index>(want, n);
+  if (resolved_count < K && all_found)
+    result.warn(std::to_string(K - resolved_count) + " of the " + std::to_string(K) +
                     " values requested are below " + format_number(noise_resolution) +
                     " of the largest multiplier, where the monodromy's action resolves nothing "
                     "(a stiff system: the dense route resolves them)",
+                Status::not_converged);
+  if (!all_found)
+    result.warn("only " + std::to_string(kept.multipliers.size()) + " of the " +
+                    std::to_string(want) + " Ritz values converged",
+                Status::not_converged);
+  if (kept.terms_exhausted || other_level.terms_exhausted)
+    result.warn("an exponential's Taylor series reached its term cap before the tolerance",
                 Status::not_converged);
   if (std::count(result.converged_values.begin(), result.converged_values.end(), false) > 0)
     result.warn("some values miss the tolerance (see their error estimates)",
                 Status::not_converged);
   if (!(result.error_estimate <= options.tolerance))
     result.warn("error estimate " + format_number(result.error_estimate) + " above the tolerance " +
-                    format_number(options.tolerance) + " at " + std::to_string(finer.steps) +
+                    format_number(options.tolerance) + " at " + std::to_string(kept.steps) +
                     " steps (max_steps " + std::to_string(options.max_steps) + ")",
                 Status::not_converged);
   return result;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -171,7 +172,10 @@ template <class T>
 bool read_number(const char*& p, const char* end, T& value) {
   while (p < end && (*p == ' ' || *p == '\t'))
     ++p;
-  if (p < end && *p == '+') ++p;
+  if (p < end && *p == '+') {
+    ++p;
+    if (p < end && (*p == '-' || *p == '+')) return false;  // "+-5"
+  }
   const auto [stop, ec] = std::from_chars(p, end, value);
   if (ec != std::errc() || (stop < end && *stop != ' ' && *stop != '\t')) return false;
   p = stop;
@@ -183,12 +187,14 @@ void read_sparse_sizes(FastLines& lines, const Banner& b, long& rows, long& cols
   if (!lines.next(begin, end)) lines.fail("missing size line");
   const std::string line(begin, end);
   const char* p = begin;
-  const bool ok =
-      read_number(p, end, rows) && read_number(p, end, cols) &&
-      (b.format == "array" ? (entries = rows * cols, true) : read_number(p, end, entries));
+  const bool ok = read_number(p, end, rows) && read_number(p, end, cols) &&
+                  (b.format == "array" || read_number(p, end, entries));
   if (!ok || rows <= 0 || cols <= 0 || entries < 0) lines.fail("bad size line '" + line + "'");
-  if (rows > std::numeric_limits<int>::max() || cols > std::numeric_limits<int>::max())
-    lines.fail("a " + line + " matrix exceeds the limit of 2147483647 rows or columns");
+  if (rows > input_limits::sparse_dimension || cols > input_limits::sparse_dimension)
+    lines.fail("a " + std::to_string(rows) + "x" + std::to_string(cols) +
+               " matrix exceeds the limit of " + std::to_string(input_limits::sparse_dimension) +
+               " rows and columns");
+  if (b.format == "array") entries = rows * cols;  // both at most 1e7: no overflow
   if (static_cast<double>(entries) > input_limits::sparse_entries)
     lines.fail(std::to_string(entries) + " entries exceed the limit of " +
                std::to_string(static_cast<long>(input_limits::sparse_entries)));
@@ -207,7 +213,9 @@ void read_sparse_entries(FastLines& lines, const Banner& b, long rows, long cols
     double v = 1.0;
     const bool ok = (b.format == "array" || (read_number(p, end, i) && read_number(p, end, j))) &&
                     (b.field == "pattern" || read_number(p, end, v));
-    if (!ok) lines.fail("bad entry '" + std::string(begin, end) + "'");
+    while (p < end && (*p == ' ' || *p == '\t'))
+      ++p;
+    if (!ok || p != end) lines.fail("bad entry '" + std::string(begin, end) + "'");
     if (i < 1 || i > rows || j < 1 || j > cols)
       lines.fail("index out of range in '" + std::string(begin, end) + "'");
     if (!std::isfinite(v)) lines.fail("non-finite entry");
@@ -245,6 +253,29 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> read_sparse_matrix_market(
   M.setFromTriplets(triplets.begin(), triplets.end());
   M.makeCompressed();
   return M;
+}
+
+long matrix_market_rows(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(file, "", "not a regular file (a Matrix Market file must be one)");
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(file, "", "empty Matrix Market file", 1);
+  input_limits::check_line(line, file, 1);
+  const Banner banner = read_banner(line, file);
+  for (int number = 2; number <= 1000 && std::getline(in, line); ++number) {
+    input_limits::check_line(line, file, number);
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '%') continue;
+    std::istringstream sizes(line);
+    long rows = 0, cols = 0;
+    if (!(sizes >> rows >> cols) || rows <= 0 || cols <= 0)
+      throw InputError(file, "", "bad size line '" + line + "'", number);
+    return rows;
+  }
+  throw InputError(file, "", "missing size line");
 }
 
 Eigen::MatrixXd read_matrix_market(const std::filesystem::path& path) {

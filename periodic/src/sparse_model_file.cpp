@@ -38,8 +38,9 @@ class SparseModelReader : public detail::YamlReader {
  private:
   // A's harmonic form, each matrix sparse.
   SparsePeriodicMatrix state_matrix(const YAML::Node& node, double period) const {
-    if (!node.IsMap() || node["samples"] || node["interpolation"])
-      fail(node, "A", "the sparse route takes the form {constant, harmonics}");
+    if (!node.IsMap())
+      fail(node, "A", "expected a mapping with 'constant' or 'samples', got " + kind(node));
+    if (node["samples"] || node["interpolation"]) return piecewise(node, period);
     require_keys(node, "A", {"constant", "harmonics"});
     if (!node["constant"]) fail(node, "A.constant", "missing (the period average is required)");
     const SparseRowMatrix constant = sparse(node["constant"], "A.constant");
@@ -57,6 +58,31 @@ class SparseModelReader : public detail::YamlReader {
             term(list[k], "A.harmonics[" + std::to_string(k) + "]", constant.rows(), k, orders));
     }
     return SparsePeriodicMatrix::harmonic(period, constant, terms);
+  }
+
+  // samples: [...], interpolation: piecewise-constant (trigonometric samples are converted by the
+  // dense reader, see load_sparse_model).
+  SparsePeriodicMatrix piecewise(const YAML::Node& node, double period) const {
+    require_keys(node, "A", {"samples", "interpolation"});
+    if (node["constant"] || node["harmonics"])
+      fail(node, "A", "give either constant/harmonics or samples/interpolation, not both");
+    if (!node["samples"]) fail(node, "A.samples", "missing (required with interpolation)");
+    const YAML::Node list = node["samples"];
+    if (!list.IsSequence() || list.size() == 0)
+      fail(list, "A.samples", "expected a non-empty list of matrices, got " + kind(list));
+    std::vector<SparseRowMatrix> samples;
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const std::string where = "A.samples[" + std::to_string(j) + "]";
+      samples.push_back(sparse(list[j], where));
+      if (samples.back().rows() != samples.front().rows() ||
+          samples.back().cols() != samples.front().rows())
+        fail(list[j], where,
+             "expected " + std::to_string(samples.front().rows()) + "x" +
+                 std::to_string(samples.front().rows()) + ", got " +
+                 std::to_string(samples.back().rows()) + "x" +
+                 std::to_string(samples.back().cols()));
+    }
+    return SparsePeriodicMatrix::piecewise_constant(period, samples);
   }
 
   SparseHarmonic term(const YAML::Node& node, const std::string& where, Eigen::Index n,
@@ -100,13 +126,36 @@ class SparseModelReader : public detail::YamlReader {
 
 }  // namespace
 
+std::optional<long> matrix_market_dimension(const std::filesystem::path& path) {
+  try {
+    const std::string text = detail::read_input_file(path);
+    if (text.find("matrix-market") == std::string::npos) return std::nullopt;
+    const YAML::Node root = detail::parse_yaml(text, path.string());
+    if (!root.IsMap() || !root["A"].IsMap()) return std::nullopt;
+    const YAML::Node A = root["A"];
+    YAML::Node first = A["constant"];
+    if (!first.IsDefined() && A["samples"].IsSequence() && A["samples"].size() > 0)
+      first = A["samples"][0];
+    if (!first.IsDefined() || !first.IsMap() || !first["matrix-market"].IsScalar())
+      return std::nullopt;
+    return matrix_market_rows(path.parent_path() / first["matrix-market"].Scalar());
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 SparseModel load_sparse_model(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string text = detail::read_input_file(path);
   const YAML::Node root = detail::parse_yaml(text, file);
-  if (root.IsMap() && root["parameters"]) {
-    // Expressions of parameters are evaluated by the dense reader, at the defaults; such models
-    // are small (every entry is written out in the file).
+  const bool trigonometric_samples =
+      root.IsMap() && root["A"].IsMap() && root["A"]["samples"] &&
+      !(root["A"]["interpolation"] && root["A"]["interpolation"].IsScalar() &&
+        root["A"]["interpolation"].Scalar() == "piecewise-constant");
+  if (root.IsMap() && (root["parameters"] || trigonometric_samples)) {
+    // Expressions of parameters are evaluated, and trigonometric samples turned into their
+    // harmonic series, by the dense reader (at the defaults); such models are small (every
+    // entry is written out in the file, or one sample per instant).
     const Model dense = load_model(path);
     return {dense.name, dense.period, dense.omega, SparsePeriodicMatrix::from_dense(dense.A)};
   }

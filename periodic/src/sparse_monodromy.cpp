@@ -4,6 +4,7 @@
 #include <string>
 
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 
 namespace floquet {
 namespace {
@@ -34,6 +35,12 @@ SparseMonodromy::SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int t
   if (steps < 1) throw InputError("", "steps", "must be at least 1, got " + std::to_string(steps));
   if (threads < 1)
     throw InputError("", "threads", "must be at least 1, got " + std::to_string(threads));
+  if (A.pieces() > 0 && steps % A.pieces() != 0)
+    throw InputError(
+        "", "steps",
+        "must be a multiple of the " + std::to_string(A.pieces()) +
+            " pieces of a piecewise-constant A (steps must not straddle a jump), got " +
+            std::to_string(steps));
   expmv_.threads = threads;
   const double h = A.period() / steps;
   SparseRowMatrix generator;
@@ -43,6 +50,14 @@ SparseMonodromy::SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int t
     for (const double* weights : step.weights) {
       A.combination(step.times, {weights, 2}, generator);
       norms_.push_back(linalg::shifted_norm(generator));
+      const double substeps = h * norms_.back().norm1 / expmv_.max_scaled_norm;
+      if (!(substeps <= static_cast<double>(expmv_.max_substeps)))
+        throw NumericalError(
+            "the explicit sparse route would need " + format_number(substeps) +
+            " exponential sub-steps per step (h·‖A − μI‖₁ = " +
+            format_number(h * norms_.back().norm1) +
+            "): the model is too stiff for it; the implicit route is not built yet (use the "
+            "dense route)");
     }
   }
 }

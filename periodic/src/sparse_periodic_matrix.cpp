@@ -20,8 +20,9 @@ void require_term(const SparseRowMatrix& m, Eigen::Index n, const std::string& f
   if (m.rows() != n || m.cols() != n)
     throw InputError(
         "", field, "expected " + std::to_string(n) + "x" + std::to_string(n) + ", got " + shape(m));
-  for (Eigen::Index k = 0; k < m.nonZeros(); ++k)
-    if (!std::isfinite(m.valuePtr()[k])) throw InputError("", field, "has non-finite entries");
+  for (Eigen::Index i = 0; i < m.outerSize(); ++i)  // also right for an uncompressed m
+    for (SparseRowMatrix::InnerIterator it(m, i); it; ++it)
+      if (!std::isfinite(it.value())) throw InputError("", field, "has non-finite entries");
 }
 
 // The values of m placed on `pattern` (compressed), which contains m's pattern: both have their
@@ -95,11 +96,45 @@ SparsePeriodicMatrix SparsePeriodicMatrix::harmonic(double period, const SparseR
   return A;
 }
 
+SparsePeriodicMatrix SparsePeriodicMatrix::piecewise_constant(
+    double period, const std::vector<SparseRowMatrix>& samples) {
+  if (!std::isfinite(period) || period <= 0.0)
+    throw InputError("", "period", "must be a finite number > 0, got " + format_number(period, 6));
+  if (samples.empty()) throw InputError("", "A.samples", "needs at least one sample");
+  const Eigen::Index n = samples.front().rows();
+  if (samples.front().cols() != n)
+    throw InputError("", "A.samples[0]", "must be square, got " + shape(samples.front()));
+  SparseRowMatrix pattern(n, n);
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    require_term(samples[j], n, "A.samples[" + std::to_string(j) + "]");
+    SparseRowMatrix ones = samples[j];
+    std::fill(ones.valuePtr(), ones.valuePtr() + ones.nonZeros(), 1.0);
+    pattern += ones;
+  }
+  pattern.makeCompressed();
+  SparsePeriodicMatrix A;
+  A.period_ = period;
+  A.pattern_ = std::move(pattern);
+  A.constant_ = Eigen::VectorXd::Zero(A.pattern_.nonZeros());
+  for (const SparseRowMatrix& sample : samples) {
+    A.pieces_.push_back(values_on(A.pattern_, sample));
+    A.constant_ += A.pieces_.back() / static_cast<double>(samples.size());
+  }
+  return A;
+}
+
 SparsePeriodicMatrix SparsePeriodicMatrix::from_dense(const PeriodicMatrix& A) {
+  if (A.form() == PeriodicMatrix::Form::sampled &&
+      A.interpolation() == Interpolation::piecewise_constant) {
+    std::vector<SparseRowMatrix> samples;
+    for (const Eigen::MatrixXd& sample : A.samples())
+      samples.push_back(sample.sparseView(1.0, 0.0));
+    return piecewise_constant(A.period(), samples);
+  }
   if (!A.has_harmonic_series())
     throw InputError("", "A",
                      "the sparse route takes a harmonic series (constant/harmonics or "
-                     "trigonometric samples)");
+                     "trigonometric samples) or piecewise-constant samples");
   std::vector<SparseHarmonic> terms;
   for (const Harmonic& h : A.harmonics())
     terms.push_back({h.order, h.cos.sparseView(1.0, 0.0), h.sin.sparseView(1.0, 0.0)});
@@ -122,6 +157,12 @@ double SparsePeriodicMatrix::norm_bound() const {
     Eigen::Map<Eigen::VectorXd>(term.valuePtr(), term.nonZeros()) = values;
     return one_norm(term);
   };
+  if (!pieces_.empty()) {
+    double largest = 0.0;
+    for (const Eigen::VectorXd& piece : pieces_)
+      largest = std::max(largest, norm_of(piece));
+    return largest;
+  }
   double bound = norm_of(constant_);
   for (std::size_t k = 0; k < orders_.size(); ++k)
     bound += norm_of(cos_[k]) + norm_of(sin_[k]);
@@ -131,8 +172,32 @@ double SparsePeriodicMatrix::norm_bound() const {
 void SparsePeriodicMatrix::combination(std::span<const double> times,
                                        std::span<const double> weights,
                                        SparseRowMatrix& out) const {
-  if (out.nonZeros() != pattern_.nonZeros() || out.rows() != pattern_.rows()) out = pattern_;
+  if (times.size() != weights.size())
+    throw InputError("", "weights",
+                     "expected one weight per time, got " + std::to_string(weights.size()) +
+                         " for " + std::to_string(times.size()));
+  // `out` keeps the pattern across calls; anything else gets it (compared by its arrays, since
+  // an equal count of nonzeros does not make an equal pattern).
+  const bool same_pattern =
+      out.isCompressed() && out.rows() == pattern_.rows() && out.cols() == pattern_.cols() &&
+      out.nonZeros() == pattern_.nonZeros() &&
+      (out.innerIndexPtr() == pattern_.innerIndexPtr() ||
+       (std::equal(pattern_.outerIndexPtr(), pattern_.outerIndexPtr() + pattern_.outerSize() + 1,
+                   out.outerIndexPtr()) &&
+        std::equal(pattern_.innerIndexPtr(), pattern_.innerIndexPtr() + pattern_.nonZeros(),
+                   out.innerIndexPtr())));
+  if (!same_pattern) out = pattern_;
   Eigen::Map<Eigen::VectorXd> values(out.valuePtr(), out.nonZeros());
+  if (!pieces_.empty()) {
+    values.setZero();
+    const auto count = static_cast<double>(pieces_.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const double phase = times[i] / period_ - std::floor(times[i] / period_);  // in [0, 1)
+      const auto j = std::min(pieces_.size() - 1, static_cast<std::size_t>(phase * count));
+      values += weights[i] * pieces_[j];
+    }
+    return;
+  }
   double total = 0.0;
   for (double w : weights)
     total += w;

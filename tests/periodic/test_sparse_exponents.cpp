@@ -8,6 +8,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/exponents.hpp"
 #include "floquet/leading_exponents.hpp"
+#include "floquet/linalg/expm.hpp"
 #include "floquet/matrix_market.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/monodromy.hpp"
@@ -133,7 +134,6 @@ TEST(LeadingExponents, AgreeWithTheDenseRouteOnTheShippedExamples) {
   int compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(floquet::testing::examples_dir())) {
     const floquet::Model model = floquet::load_model(entry.path());
-    if (!model.A.has_harmonic_series()) continue;  // the piecewise-constant Meissner equation
     const floquet::SparseModel sparse = floquet::load_sparse_model(entry.path());
     ASSERT_EQ(sparse.A.rows(), model.A.rows()) << entry.path();
     const floquet::ExponentResult dense = floquet::poincare_exponents(model.A);
@@ -153,7 +153,7 @@ TEST(LeadingExponents, AgreeWithTheDenseRouteOnTheShippedExamples) {
           << dense.exponents[i];
     ++compared;
   }
-  EXPECT_GE(compared, 8);
+  EXPECT_EQ(compared, 10);  // every shipped model, the piecewise-constant Meissner one included
 }
 
 floquet::LeadingExponentOptions ten_leading() {
@@ -170,7 +170,6 @@ void expect_exact_leading(const floquet::LeadingExponentResult& r, const Eigen::
     const double error = std::abs(r.exponents[i] - exact[i]);
     EXPECT_LT(error, 1e-8 * std::abs(exact[i]))
         << i << ": " << r.exponents[i] << " vs " << exact[i];
-    EXPECT_LT(error, 10.0 * r.absolute_errors[i] + 1e-12) << "estimate too small at " << i;
     EXPECT_TRUE(r.converged_values[static_cast<std::size_t>(i)]);
   }
 }
@@ -195,9 +194,9 @@ TEST(LeadingExponents, TwentyThousandStatesFromMatrixMarketFiles) {
   expect_exact_leading(r, model.exponents);
 }
 
-// A random dense-pattern-free model of 300 states: the sparse route's leading values are the dense
-// route's.
-TEST(LeadingExponents, AgreeWithTheDenseRouteOnARandomSparseModel) {
+// A rotated model of 300 states without separated leading pairs (its top is the crowded bulk):
+// the sparse route's leading values are the dense route's.
+TEST(LeadingExponents, AgreeWithTheDenseRouteOnACrowdedRotatedModel) {
   const auto model = floquet::testing::rotated_sparse_model(300, 3, 0, 4.0, 21);
   const SparsePeriodicMatrix A = model.A();
   const floquet::PeriodicMatrix dense = floquet::PeriodicMatrix::harmonic(
@@ -218,6 +217,128 @@ TEST(LeadingExponents, InvalidOptionsAreInputErrors) {
   options.count = 4;
   options.tolerance = std::nan("");
   EXPECT_THROW(floquet::leading_exponents(model.A(), options), floquet::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// Arnoldi cut off after one restart: the block subspace iteration finds the same values.
+TEST(LeadingExponents, BlockSubspaceIterationTakesOverWhenArnoldiStops) {
+  const auto model = floquet::testing::rotated_sparse_model(2000);
+  floquet::LeadingExponentOptions options = ten_leading();
+  options.max_restarts = 1;
+  const floquet::LeadingExponentResult r = floquet::leading_exponents(model.A(), options);
+  EXPECT_TRUE(r.converged()) << r.brief_report();
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("block subspace iteration was used"), std::string::npos)
+      << r.warnings.front();
+  expect_exact_leading(r, model.exponents);
+  options.subspace_iterations = 0;  // no fallback: not converged, and said
+  const floquet::LeadingExponentResult cut = floquet::leading_exponents(model.A(), options);
+  EXPECT_FALSE(cut.converged());
+}
+
+TEST(SparsePeriodicMatrix, PiecewiseConstantPiecesAndTheirSteps) {
+  Eigen::MatrixXd A1(2, 2), A2(2, 2);
+  A1 << -1.0, 2.0, 0.0, -0.5;
+  A2 << -0.2, 0.0, 1.0, -3.0;
+  const auto dense =
+      floquet::PeriodicMatrix::sampled(2.0, {A1, A2}, floquet::Interpolation::piecewise_constant);
+  const SparsePeriodicMatrix A = SparsePeriodicMatrix::from_dense(dense);
+  EXPECT_EQ(A.pieces(), 2);
+  EXPECT_EQ(Eigen::MatrixXd(A.at(0.3)), A1);
+  EXPECT_EQ(Eigen::MatrixXd(A.at(1.7)), A2);
+  EXPECT_EQ(Eigen::MatrixXd(A.at(-0.3)), A2);  // modulo the period
+  EXPECT_NEAR(A.mean_trace(), dense.mean_trace(), 1e-15);
+  // One step per piece is exact: Φ = e^{A2} e^{A1}.
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(2, 2);
+  floquet::SparseMonodromy(A, 2).apply(Phi);
+  const Eigen::MatrixXd exact = floquet::linalg::expm(A2) * floquet::linalg::expm(A1);
+  EXPECT_LT((Phi - exact).norm(), 1e-14 * exact.norm());
+  EXPECT_THROW(floquet::SparseMonodromy(A, 3), floquet::InputError);  // would straddle t = 1
+}
+
+}  // namespace
+
+namespace {
+
+// Forty damped Mathieu oscillators x'' + c x' + (a + 2q cos 2t) x = 0 side by side (n = 80, so
+// Arnoldi runs, not the dense formation of Φ): strong time dependence, complex pairs. At a fixed,
+// coarse step count the error against the dense route is measurable, and the estimate must
+// cover it; a K that cuts a pair must bring it back completed.
+floquet::PeriodicMatrix mathieu_blocks() {
+  const int blocks = 40;
+  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(2 * blocks, 2 * blocks), C = A0;
+  for (int b = 0; b < blocks; ++b) {
+    const double a = 0.4 + 0.11 * b, q = 0.3 + 0.01 * b, c = 0.05 + 0.02 * b;
+    A0(2 * b, 2 * b + 1) = 1.0;
+    A0(2 * b + 1, 2 * b) = -a;
+    A0(2 * b + 1, 2 * b + 1) = -c;
+    C(2 * b + 1, 2 * b) = -2.0 * q;
+  }
+  return floquet::PeriodicMatrix::harmonic(floquet::pi, A0,
+                                           {{1, C, Eigen::MatrixXd::Zero(2 * blocks, 2 * blocks)}});
+}
+
+TEST(LeadingExponents, EstimatesCoverTheErrorOfACoarseStepCountAndCutPairsAreCompleted) {
+  const floquet::PeriodicMatrix dense = mathieu_blocks();
+  const floquet::ExponentResult all = floquet::poincare_exponents(dense);
+  const SparsePeriodicMatrix A = SparsePeriodicMatrix::from_dense(dense);
+  floquet::LeadingExponentOptions options;
+  // K such that the K-th value is the first of a conjugate pair, so that K cuts it.
+  int cut_at = 1;
+  while (cut_at < 20 && !(all.multipliers[cut_at - 1].imag() > 0.0))
+    ++cut_at;
+  ASSERT_LT(cut_at, 20);
+  options.count = cut_at;
+  options.steps = 8;  // coarse: the 8-step values, estimated against 16 steps
+  const floquet::LeadingExponentResult coarse = floquet::leading_exponents(A, options);
+  ASSERT_GE(coarse.count, cut_at);
+  double largest_error = 0.0;
+  for (Eigen::Index i = 0; i < coarse.count; ++i) {
+    const double error = std::abs(coarse.exponents[i] - all.exponents[i]);
+    largest_error = std::max(largest_error, error);
+    // The estimate is the error's asymptotic value: within a factor 1.5 of it either way.
+    EXPECT_LE(error, 1.5 * coarse.absolute_errors[i]) << i;
+    EXPECT_LE(coarse.absolute_errors[i] - coarse.residuals[i] / A.period(), 1.5 * error) << i;
+  }
+  EXPECT_GT(largest_error, 1e-8);  // coarse enough to test the estimate
+  EXPECT_FALSE(coarse.converged());
+  // Automatic: converged, and the cut pair completed.
+  options.steps = 0;
+  const floquet::LeadingExponentResult r = floquet::leading_exponents(A, options);
+  EXPECT_TRUE(r.converged()) << r.brief_report();
+  EXPECT_EQ(r.count, cut_at + 1) << r.multipliers.transpose() << " / "
+                                 << all.multipliers.head(4).transpose();  // the pair completed
+  for (Eigen::Index i = 0; i < r.count; ++i)
+    EXPECT_LT(std::abs(r.exponents[i] - all.exponents[i]), 1e-9) << i;
+}
+
+TEST(LeadingExponents, MoreThanHalfOfALargeModelIsAnInputError) {
+  const auto model = floquet::testing::rotated_sparse_model(200);
+  floquet::LeadingExponentOptions options;
+  options.count = 101;
+  EXPECT_THROW(floquet::leading_exponents(model.A(), options), floquet::InputError);
+}
+
+TEST(SparseMatrixMarket, DimensionLimitTrailingTextAndTheSizeLineAlone) {
+  floquet::testing::TemporaryFolder folder;
+  const auto file = folder.path() / "m.mtx";
+  std::ofstream(file) << "%%MatrixMarket matrix coordinate real general\n20000000 20000000 0\n";
+  EXPECT_THROW(floquet::read_sparse_matrix_market(file), floquet::InputError);  // > 1e7 rows
+  EXPECT_EQ(floquet::matrix_market_rows(file), 20000000);
+  std::ofstream(file) << "%%MatrixMarket matrix coordinate real general\n2 2 1\n1 1 2.5 junk\n";
+  EXPECT_THROW(floquet::read_sparse_matrix_market(file), floquet::InputError);
+  std::ofstream(file) << "%%MatrixMarket matrix coordinate real general\n2 2 1\n1 1 +-5\n";
+  EXPECT_THROW(floquet::read_sparse_matrix_market(file), floquet::InputError);
+  std::ofstream(file) << "%%MatrixMarket matrix array real general\n2 2\n1\n0\n0\n4\n";
+  const SparseRowMatrix D = floquet::read_sparse_matrix_market(file);
+  EXPECT_EQ(D.nonZeros(), 2);
+  EXPECT_EQ(Eigen::MatrixXd(D), floquet::read_matrix_market(file));
+  std::ofstream(file) << "%%MatrixMarket matrix coordinate pattern skew-symmetric\n2 2 1\n2 1\n";
+  EXPECT_EQ(Eigen::MatrixXd(floquet::read_sparse_matrix_market(file)),
+            floquet::read_matrix_market(file));
 }
 
 }  // namespace

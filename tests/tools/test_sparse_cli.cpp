@@ -77,7 +77,7 @@ TEST(SparseCli, ModelsAboveTwoThousandStatesTakeTheSparseRouteAndSaySo) {
 TEST(SparseCli, BadRequestsAndFilesExitTwoWithOneLineAndNoOutput) {
   const GeneratedModel g(200);
   const std::vector<std::vector<std::string>> requests = {
-      {"exponents", g.model, "--leading", "0"},
+      {"exponents", g.model, "--leading", "150"},  // more than n/2
       {"exponents", g.model, "--leading", "4", "--plot", "x.png"},
       {"exponents", g.model, "--leading", "4", "--method", "magnus4"},
       {"exponents", g.model, "--leading", "4", "--set", "a=1"}};
@@ -101,6 +101,22 @@ TEST(SparseCli, BadRequestsAndFilesExitTwoWithOneLineAndNoOutput) {
     EXPECT_NE(r.err.find("C1.mtx:3: bad entry '1 x 2'"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// Above 2000 states the route is chosen from the size line, and the sparse reader's own message
+// is the one shown (a dense reader would only say the matrix is too large for it).
+TEST(SparseCli, ABrokenFileOnTheAutomaticRouteGivesTheSparseReadersMessage) {
+  const GeneratedModel g(2400);
+  const auto mtx = g.folder.path() / "A0.mtx";
+  std::string text = floquet::testing::slurp(mtx);
+  text.replace(text.rfind("\n", text.size() - 2) + 1, std::string::npos, "5 5 nan\n");
+  std::ofstream(mtx) << text;
+  const CliRun r = run_cli(FLOQUET_CLI, {"exponents", g.model});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("A.constant.matrix-market"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("non-finite entry"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace

@@ -166,7 +166,9 @@ class TemporaryFile {
 // --leading K, or a model too large for the dense route.
 int run_sparse_route(const ExponentsArguments& args, std::optional<SparseModel> model) {
   if (!args.settings.empty())
-    throw InputError("", "--set", "a parametric model has no sparse route (--leading)");
+    throw InputError("", "--set",
+                     "not with the sparse route (--leading), which reads a parametric model at "
+                     "its defaults");
   if (!args.plot.empty()) throw InputError("", "--plot", "not available with the sparse route");
   if (args.method != "magnus6")
     throw InputError("", "--method",

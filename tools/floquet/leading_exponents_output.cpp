@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "floquet/errors.hpp"
-#include "floquet/input_limits.hpp"
 #include "json_values.hpp"
 #include "json_writer.hpp"
 #include "progress_bar.hpp"
@@ -87,17 +86,12 @@ std::string leading_json(const SparseModel& model, const LeadingExponentResult& 
 }  // namespace
 
 std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path) {
-  try {
-    // Bounded and only for regular files (a FIFO or a device is left to the dense reader's
-    // message).
-    const std::string text = input_limits::read_file(path, "model file");
-    if (text.find("matrix-market") == std::string::npos) return std::nullopt;
-    SparseModel model = load_sparse_model(path);
-    if (model.A.rows() > automatic_leading_dimension) return model;
-  } catch (const InputError&) {
-    // not for the sparse reader: the dense route reads the file and says what is wrong
-  }
-  return std::nullopt;
+  // The route is chosen from the size line of A's Matrix Market file alone; once chosen, the
+  // sparse reader's errors are the ones reported (a dense reader would only say the matrix is
+  // too large for it).
+  const std::optional<long> n = matrix_market_dimension(path);
+  if (!n || *n <= automatic_leading_dimension) return std::nullopt;
+  return load_sparse_model(path);
 }
 
 int run_leading_exponents(const SparseModel& model, const LeadingRequest& request) {
@@ -113,14 +107,10 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seconds < 1.0) return;
-    if (p.error_estimate < 0.0)
-      std::fprintf(stderr, "floquet: %d steps, %ld applications of the monodromy, %.1f s\n",
-                   p.steps, p.operator_applications, seconds);
-    else
-      std::fprintf(stderr,
-                   "floquet: %d steps, %ld applications of the monodromy, %.1f s: error estimate "
-                   "%.1e (tolerance %.1e)\n",
-                   p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
+    std::fprintf(stderr,
+                 "floquet: %d steps, %ld applications of the monodromy, %.1f s: error estimate "
+                 "%.1e (tolerance %.1e)\n",
+                 p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
   };
   const LeadingExponentResult result = leading_exponents(model.A, options);
   if (request.json)

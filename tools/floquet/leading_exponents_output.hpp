@@ -27,9 +27,9 @@ struct LeadingRequest {
 // route's n×n factors per step would not fit (n = 2000: 32 MB each, hundreds of them).
 inline constexpr long automatic_leading_dimension = 2000;
 
-// The model read sparse when the file refers to Matrix Market files and its dimension exceeds
-// automatic_leading_dimension (then the dense route would not fit); nullopt otherwise, and for
-// any file the sparse reader does not take (the dense route then reads it and reports errors).
+// The model read sparse when A's constant term (or first sample) is a Matrix Market file whose
+// size line says more than automatic_leading_dimension rows (then the dense route would not
+// fit); nullopt otherwise. Throws the sparse reader's InputError once that route is chosen.
 std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path);
 
 // Computes and prints; returns the exit code (1 when not converged unless allowed).

@@ -20,10 +20,12 @@ inline constexpr std::uintmax_t file_bytes = std::uintmax_t{16} << 20;
 inline constexpr std::size_t line_chars = 4096;
 // Rows x columns of one dense matrix (a Matrix Market size line): 2048 x 2048, 32 MiB.
 inline constexpr double matrix_entries = 2048.0 * 2048.0;
-// A Matrix Market file read as a sparse matrix (the large-model route): 1 GiB, about 35 million
-// coordinate entries; and at most that many entries, of a matrix of at most 2^31 − 1 rows.
+// A Matrix Market file read as a sparse matrix (the large-model route): at most 1 GiB (about 35
+// million entries of `i j value` text), 5e7 declared entries, and 1e7 rows and columns (checked
+// before the row index, 4 bytes a row, is allocated).
 inline constexpr std::uintmax_t sparse_file_bytes = std::uintmax_t{1} << 30;
 inline constexpr double sparse_entries = 5e7;
+inline constexpr long sparse_dimension = 10000000;
 // Data rows of a CSV reference.
 inline constexpr std::size_t table_rows = 1000000;
 // Characters of one muParser expression and the nesting depth of its parentheses.

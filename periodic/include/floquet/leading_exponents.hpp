@@ -1,7 +1,8 @@
 // The K Floquet multipliers of largest modulus (the K least stable Poincaré exponents) of a large
 // sparse x' = A(t) x, from the action of the monodromy matrix alone: implicitly restarted Arnoldi
-// (Spectra's GenEigsSolver, with locking of converged Ritz values) on X ↦ Φ(P, 0) X applied by
-// SparseMonodromy, the step count doubled until two levels agree. Memory O(nnz·K + n·m), m the
+// (Spectra's GenEigsSolver, with locking of converged Ritz values; block subspace iteration as
+// the fallback) on X ↦ Φ(P, 0) X applied by SparseMonodromy, the step count doubled until two
+// levels agree. Memory O(nnz·K + n·m), m the
 // Krylov dimension; Φ is never formed.
 //
 //   const floquet::SparseModel model = floquet::load_sparse_model("big.yaml");
@@ -24,14 +25,14 @@ namespace floquet {
 
 // What a level of the step doubling reports to a progress callback.
 struct LeadingExponentProgress {
-  int steps = 0;                   // of the level just finished
+  int steps = 0;                   // of the finer level just finished (from the second level on)
   long operator_applications = 0;  // Φ·v so far, all levels
-  double error_estimate = -1.0;    // against the previous level; < 0 at the first
+  double error_estimate = 0.0;     // relative, against the level before
 };
 
 struct LeadingExponentOptions {
   int count = 10;  // K ≥ 1; a conjugate pair cut by K is completed (K + 1 values are returned)
-  // The Krylov dimension m (Spectra's ncv); 0 chooses max(2K + 1, K + 12), at most n.
+  // The Krylov dimension m (Spectra's ncv); 0 chooses max(2K + 3, K + 13), at most n.
   int subspace = 0;
   // Relative, as ExponentResult::error_estimate: the largest per-value estimate (see
   // LeadingExponentResult::absolute_errors) divided by max(max_i |ω_i|, 1/P), over the K values.
@@ -41,9 +42,12 @@ struct LeadingExponentOptions {
   // 0: automatic doubling from initial_steps, the result extrapolated from the last two levels
   // (Richardson); N: the values of N steps, 2N for the estimate.
   int steps = 0;
-  int initial_steps = 0;  // 0: from the highest harmonic and sup‖A‖
+  int initial_steps = 0;  // 0: four per period of the highest harmonic (the pieces' count)
   int max_steps = 1 << 14;
   int max_restarts = 500;  // per level
+  // When Arnoldi has not converged after max_restarts: at most this many iterations of block
+  // subspace iteration on the Krylov-dimension block (0: no fallback), with a warning.
+  int subspace_iterations = 2000;
   // Threads of the sparse products; 0: all cores. Results are bit-identical for any count.
   int threads = 0;
   std::function<void(const LeadingExponentProgress&)> progress;  // after each level, if set
@@ -59,8 +63,9 @@ struct LeadingExponentResult : Outcome {
   Eigen::VectorXcd multipliers, log_multipliers, exponents;
   // ‖Φ x_i − μ_i x_i‖ / (|μ_i| ‖x_i‖) at the finer step count, and the per-value error estimate
   // (1/s): the residual divided by P plus the step-doubling difference |ω_i(N) − ω_i(2N)|,
-  // divided by 15 in automatic mode (the error of the 2N values, which the extrapolated ones
-  // returned there are well within: the rule's error expands in h⁴, h⁶, …).
+  // divided by 15 in automatic mode for an extrapolated value (the error of the 2N values, which
+  // the extrapolated ones are well within: the rule's error expands in h⁴, h⁶, …), times 16/15
+  // with fixed steps (the N-step values' error in the asymptotic range).
   Eigen::VectorXd residuals, absolute_errors;
   std::vector<bool> converged_values;  // absolute_errors[i] ≤ tolerance · scale
   int steps = 0;
@@ -73,7 +78,9 @@ struct LeadingExponentResult : Outcome {
   std::string brief_report() const;
 };
 
-// Throws InputError for invalid options or count ≥ n − 1 (use the dense route there).
+// Throws InputError for invalid options or count > n/2 when n ≥ 64 (use the dense route there);
+// NumericalError when a multiplier leaves the double range or the model is too stiff for the
+// explicit steps.
 LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
                                         const LeadingExponentOptions& options = {});
 

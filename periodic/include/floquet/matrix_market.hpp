@@ -20,4 +20,9 @@ Eigen::MatrixXd read_matrix_market(const std::filesystem::path& path);
 Eigen::SparseMatrix<double, Eigen::RowMajor> read_sparse_matrix_market(
     const std::filesystem::path& path);
 
+// The declared rows of a Matrix Market file from its banner and size line alone (comments
+// skipped, at most 1000 lines read), for choosing a route before reading the data. Throws
+// InputError for anything but a regular file with a valid banner and size line.
+long matrix_market_rows(const std::filesystem::path& path);
+
 }  // namespace floquet

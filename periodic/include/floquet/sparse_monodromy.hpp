@@ -31,9 +31,11 @@ struct SparseMonodromyWork {
 class SparseMonodromy {
  public:
   // steps ≥ 1 equal steps over [0, P); each sparse product on up to `threads` threads (results
-  // bit-identical for any count). A must outlive the object. Throws InputError for steps < 1 or
-  // threads < 1. Computes the shift and norm of every step's two generators once (2·steps
-  // passes over A's values), so that each application only re-forms the generators' values.
+  // bit-identical for any count). A must outlive the object. Throws InputError for steps < 1,
+  // threads < 1, or steps not a multiple of A's pieces (a constant piece is then stepped exactly:
+  // the rule's two exponentials multiply to exp(hA)). Computes the shift and norm of every step's
+  // two generators once (2·steps passes over A's values), so that each application only re-forms
+  // the generators' values.
   SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int threads = 1);
 
   Eigen::Index dimension() const { return A_->rows(); }

@@ -1,5 +1,6 @@
 // A large sparse periodic matrix A(t + P) = A(t) in harmonic form,
-// A(t) = A₀ + Σ_k (C_k cos kΩt + S_k sin kΩt), Ω = 2π/P, held on the union of the terms' patterns
+// A(t) = A₀ + Σ_k (C_k cos kΩt + S_k sin kΩt), Ω = 2π/P, or piecewise constant (A(t) = A_j on
+// [jP/N, (j+1)P/N)), held on the union of the terms' patterns
 // so that any linear combination Σ_i w_i A(t_i) is one pass over the values (no allocation, no
 // pattern merge per step). Memory: (1 + 2K) values and one index per structural nonzero.
 //
@@ -36,17 +37,25 @@ class SparsePeriodicMatrix {
   static SparsePeriodicMatrix harmonic(double period, const SparseRowMatrix& constant,
                                        const std::vector<SparseHarmonic>& terms = {});
 
+  // N ≥ 1 pieces: A(t) = samples[j] on [jP/N, (j+1)P/N). Throws InputError as harmonic() does.
+  static SparsePeriodicMatrix piecewise_constant(double period,
+                                                 const std::vector<SparseRowMatrix>& samples);
+
   // The sparse form of a dense periodic matrix with a harmonic series (the harmonic form and
-  // trigonometric samples); exact zeros are dropped. Throws InputError for other forms.
+  // trigonometric samples) or of piecewise-constant samples; exact zeros are dropped. Throws
+  // InputError for a callable.
   static SparsePeriodicMatrix from_dense(const PeriodicMatrix& A);
 
   double period() const { return period_; }
   Eigen::Index rows() const { return pattern_.rows(); }
   Eigen::Index nonzeros() const { return pattern_.nonZeros(); }  // of the union pattern
   int highest_order() const { return orders_.empty() ? 0 : orders_.back(); }
+  // The number of constant pieces (0 for the harmonic form): steps must not straddle their
+  // boundaries, so a step count must be a multiple of it.
+  int pieces() const { return static_cast<int>(pieces_.size()); }
   const std::vector<int>& orders() const { return orders_; }
-  double mean_trace() const;  // trace of A₀ (1/s)
-  // Σ of the terms' 1-norms: an upper bound of sup_t ‖A(t)‖₁.
+  double mean_trace() const;  // trace of the period average (1/s)
+  // Σ of the terms' 1-norms (the largest piece's 1-norm): an upper bound of sup_t ‖A(t)‖₁.
   double norm_bound() const;
 
   // out = Σ_i weights[i] · A(times[i]), on the union pattern (out keeps it across calls).
@@ -58,7 +67,8 @@ class SparsePeriodicMatrix {
  private:
   double period_ = 1.0;
   SparseRowMatrix pattern_;                 // the union pattern (values unused)
-  Eigen::VectorXd constant_;                // A₀'s values on the pattern
+  Eigen::VectorXd constant_;                // A₀'s values on the pattern (pieces: their mean)
+  std::vector<Eigen::VectorXd> pieces_;     // the piecewise-constant form, on the pattern
   std::vector<int> orders_;                 // ascending
   std::vector<Eigen::VectorXd> cos_, sin_;  // per order, on the pattern
 };

@@ -25,6 +25,9 @@ struct ExpmvOptions {
   // matrices whose shifted field of values is in the left half-plane.
   double max_scaled_norm = 2.0;
   int max_terms = 60;  // per sub-step; the series of a scaled norm ≤ 2 converges in ~25
+  // More sub-steps than this (a very stiff or very long t G) throw LinalgError instead of
+  // running for hours.
+  long max_substeps = 1L << 20;
   // Threads of each sparse product (rows split in contiguous ranges; each row's sum is formed
   // in the same order whatever the split, so results are bit-identical for any count). Products
   // of fewer than parallel_nonzeros structural nonzeros × columns run on the calling thread: each
@@ -56,7 +59,8 @@ struct ShiftedNorm {
 double shifted_norm1(const SparseRowMatrix& G, double* shift = nullptr);
 ShiftedNorm shifted_norm(const SparseRowMatrix& G);
 
-// X ← exp(t G) X for a square G and a block X with G.rows() rows.
+// X ← exp(t G) X for a square G and a block X with G.rows() rows. Throws LinalgError when the
+// sub-step count would exceed options.max_substeps.
 ExpmvInfo expmv_in_place(const SparseRowMatrix& G, double t, Eigen::Ref<Eigen::MatrixXd> X,
                          ExpmvWorkspace& work, const ExpmvOptions& options = {});
 // The same with shifted_norm(G) given by a caller that applies the same G many times.

@@ -127,15 +127,7 @@ class ModelReader : public YamlReader {
   }
 
   Model model(const YAML::Node& root) const {
-    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
-    if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
-    if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
-    const std::string format = text(root["format"], "format");
-    if (format != format_tag)
-      fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
-    require_keys(root, "",
-                 {"format", "name", "period", "omega", "parameters", "states", "inputs", "outputs",
-                  "A", "B", "C", "cost"});
+    require_model_document(*this, root);
 
     Model m;
     if (root["name"]) m.name = text(root["name"], "name");
@@ -314,6 +306,20 @@ class ModelReader : public YamlReader {
 };
 
 }  // namespace
+
+void require_model_document(const YamlReader& reader, const YAML::Node& root) {
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(reader.file(), "", "empty file (no model)");
+  if (!root.IsMap())
+    reader.fail(root, "", "expected a mapping at the top level, got " + YamlReader::kind(root));
+  if (!root["format"]) reader.fail(root, "format", "missing (must be '" + format_tag + "')");
+  const std::string format = reader.text(root["format"], "format");
+  if (format != format_tag)
+    reader.fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
+  reader.require_keys(root, "",
+                      {"format", "name", "period", "omega", "parameters", "states", "inputs",
+                       "outputs", "A", "B", "C", "cost"});
+}
 
 std::set<std::string, std::less<>> packable_matrix_keys() {
   return {"constant", "cos", "sin"};

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "floquet/internal/packed_matrices.hpp"
+#include "floquet/internal/yaml_reader.hpp"
 #include "floquet/model_file.hpp"
 #include "model_expressions.hpp"
 
@@ -22,6 +23,10 @@ std::set<std::string, std::less<>> packable_matrix_keys();
 
 // Throws InputError naming the file, the key path and the line for every problem. `packed`: the
 // matrices parse_yaml packed out of the text, if it was given a PackedMatrices.
+// The top level of a floquet-model/1 document: a mapping with `format: floquet-model/1` and only
+// the format's keys (the dense and the sparse reader share it). Throws InputError.
+void require_model_document(const YamlReader& reader, const YAML::Node& root);
+
 Model read_model(const YAML::Node& root, const std::string& source,
                  const std::filesystem::path& base_folder, ModelExpressions& expressions,
                  const PackedMatrices* packed = nullptr);

@@ -7,26 +7,17 @@
 #include "floquet/internal/yaml_reader.hpp"
 #include "floquet/matrix_market.hpp"
 #include "floquet/model_file.hpp"
+#include "model_reader.hpp"
 
 namespace floquet {
 namespace {
-
-const std::string format_tag = "floquet-model/1";
 
 class SparseModelReader : public detail::YamlReader {
  public:
   using YamlReader::YamlReader;
 
   SparseModel model(const YAML::Node& root) const {
-    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "", "empty file (no model)");
-    if (!root.IsMap()) fail(root, "", "expected a mapping at the top level, got " + kind(root));
-    if (!root["format"]) fail(root, "format", "missing (must be '" + format_tag + "')");
-    const std::string format = text(root["format"], "format");
-    if (format != format_tag)
-      fail(root["format"], "format", "must be '" + format_tag + "', got '" + format + "'");
-    require_keys(root, "",
-                 {"format", "name", "period", "omega", "parameters", "states", "inputs", "outputs",
-                  "A", "B", "C", "cost"});
+    detail::require_model_document(*this, root);
     SparseModel m;
     if (root["name"]) m.name = text(root["name"], "name");
     m.period = period(root, m.omega);

@@ -43,16 +43,6 @@ struct ExponentsArguments {
   int initial_steps = 0;
 };
 
-std::string complex_text(std::complex<double> z, int digits) {
-  char buffer[96];
-  if (z.imag() == 0.0)
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, z.real());
-  else
-    std::snprintf(buffer, sizeof buffer, "%.*g %c %.*gi", digits, z.real(),
-                  z.imag() < 0 ? '-' : '+', digits, std::abs(z.imag()));
-  return buffer;
-}
-
 // |Θ| = exp(Re ln Θ), written in scientific form when it is far from 1.
 std::string modulus_text(double log_modulus) {
   char buffer[64];

@@ -14,16 +14,6 @@
 namespace floquet::cli {
 namespace {
 
-std::string complex_text(std::complex<double> z, int digits) {
-  char buffer[96];
-  if (z.imag() == 0.0)
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, z.real());
-  else
-    std::snprintf(buffer, sizeof buffer, "%.*g %c %.*gi", digits, z.real(),
-                  z.imag() < 0 ? '-' : '+', digits, std::abs(z.imag()));
-  return buffer;
-}
-
 void print_table(const SparseModel& model, const LeadingExponentResult& r, double tolerance) {
   std::printf("model: %s (n = %ld, %ld nonzeros, period = %.10g s)\n",
               model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
@@ -59,24 +49,18 @@ std::string leading_json(const SparseModel& model, const LeadingExponentResult& 
   w.key("absolute_error_estimate").value(r.absolute_error_estimate);
   w.key("tolerance").value(tolerance);
   w.key("converged").value(r.converged());
-  w.key("converged_values").begin_array();
-  for (bool c : r.converged_values)
-    w.value(c);
-  w.end_array();
+  w.key("converged_values");
+  write_flag_list(w, r.converged_values);
   w.key("multipliers");
   write_complex_list(w, r.multipliers);
   w.key("log_multipliers");
   write_complex_list(w, r.log_multipliers);
   w.key("exponents");
   write_complex_list(w, r.exponents);
-  w.key("absolute_errors").begin_array();
-  for (double e : r.absolute_errors)
-    w.value(e);
-  w.end_array();
-  w.key("residuals").begin_array();
-  for (double e : r.residuals)
-    w.value(e);
-  w.end_array();
+  w.key("absolute_errors");
+  write_real_list(w, r.absolute_errors);
+  w.key("residuals");
+  write_real_list(w, r.residuals);
   w.key("warnings");
   write_string_list(w, r.warnings);
   w.end_object();

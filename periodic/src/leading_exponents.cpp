@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <thread>
@@ -44,6 +45,8 @@ class MonodromyOperator {
 // The eigenpairs of one step count.
 struct Level {
   int steps = 0;
+  // The operator of this level (its generators' norms computed once), kept for the residuals.
+  std::shared_ptr<const SparseMonodromy> monodromy;
   Eigen::VectorXcd multipliers;
   Eigen::MatrixXcd vectors;      // unit columns
   bool complete = true;          // every requested Ritz value converged
@@ -297,7 +300,7 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
                          " (the dense route gives every exponent)");
   const Eigen::Index K = std::min<Eigen::Index>(options.count, n);
   const Eigen::Index want = std::min<Eigen::Index>(K + 1, n);  // one more: a cut pair shows
-  const bool dense = n < dense_below || want + 2 > n;
+  const bool dense = n < dense_below;  // above it K ≤ n/2, so Arnoldi's m ≥ K + 3 fits
   const Eigen::Index subspace = options.subspace > 0
                                     ? std::min<Eigen::Index>(options.subspace, n)
                                     : std::min<Eigen::Index>(std::max(2 * want + 1, want + 12), n);
@@ -310,7 +313,8 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   result.period = P;
   result.dimension = n;
   auto solve = [&](int steps, const Eigen::VectorXd& start) {
-    const SparseMonodromy phi(A, steps, threads);
+    const auto monodromy = std::make_shared<const SparseMonodromy>(A, steps, threads);
+    const SparseMonodromy& phi = *monodromy;
     Level level =
         dense ? dense_level(phi, want) : arnoldi_level(phi, want, subspace, start, options);
     if (!level.complete && options.subspace_iterations > 0) {
@@ -322,6 +326,7 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
       level.applications += arnoldi_applications;
       level.products += arnoldi_products;
     }
+    level.monodromy = monodromy;
     result.operator_applications += level.applications;
     result.sparse_products += level.products;
     return level;
@@ -392,9 +397,8 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
           "a multiplier is out of the double range (|Re ω|·P above about 700): the sparse route "
           "applies Φ unscaled; use the dense route, or a shorter period");
 
-  const SparseMonodromy phi(A, kept.steps, threads);
   result.residuals =
-      residuals(phi, kept, count, result.operator_applications, result.sparse_products);
+      residuals(*kept.monodromy, kept, count, result.operator_applications, result.sparse_products);
   result.count = static_cast<int>(count);
   result.steps = kept.steps;
   const Level& other_level = options.steps > 0 ? finer : current;

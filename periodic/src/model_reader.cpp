@@ -102,16 +102,8 @@ class ModelReader : public YamlReader {
                          const Eigen::MatrixXd& mean, std::size_t k,
                          std::map<int, std::size_t>& orders) const {
     require_keys(term, where, {"order", "cos", "sin"});
-    if (!term["order"]) fail(term, where + ".order", "missing");
     Harmonic h;
-    h.order = integer(term["order"], where + ".order");
-    if (h.order <= 0)
-      fail(term["order"], where + ".order",
-           "must be a positive integer, got " + std::to_string(h.order));
-    if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
-      fail(term["order"], where + ".order",
-           "order " + std::to_string(h.order) + " already given in harmonics[" +
-               std::to_string(it->second) + "]");
+    h.order = harmonic_order(*this, term, where, k, orders);
     for (const char* part : {"cos", "sin"}) {
       Eigen::MatrixXd& target = std::string(part) == "cos" ? h.cos : h.sin;
       if (term[part]) {
@@ -306,6 +298,20 @@ class ModelReader : public YamlReader {
 };
 
 }  // namespace
+
+int harmonic_order(const YamlReader& reader, const YAML::Node& term, const std::string& where,
+                   std::size_t k, std::map<int, std::size_t>& orders) {
+  if (!term["order"]) reader.fail(term, where + ".order", "missing");
+  const int order = reader.integer(term["order"], where + ".order");
+  if (order <= 0)
+    reader.fail(term["order"], where + ".order",
+                "must be a positive integer, got " + std::to_string(order));
+  if (auto [it, fresh] = orders.emplace(order, k); !fresh)
+    reader.fail(term["order"], where + ".order",
+                "order " + std::to_string(order) + " already given in harmonics[" +
+                    std::to_string(it->second) + "]");
+  return order;
+}
 
 void require_model_document(const YamlReader& reader, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull())

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 
@@ -26,6 +27,11 @@ std::set<std::string, std::less<>> packable_matrix_keys();
 // The top level of a floquet-model/1 document: a mapping with `format: floquet-model/1` and only
 // the format's keys (the dense and the sparse reader share it). Throws InputError.
 void require_model_document(const YamlReader& reader, const YAML::Node& root);
+
+// The `order` of harmonics[k] (`where` its key path): present, a positive integer, not given
+// before (`orders` maps the orders seen so far to their list index; both readers share it).
+int harmonic_order(const YamlReader& reader, const YAML::Node& term, const std::string& where,
+                   std::size_t k, std::map<int, std::size_t>& orders);
 
 Model read_model(const YAML::Node& root, const std::string& source,
                  const std::filesystem::path& base_folder, ModelExpressions& expressions,

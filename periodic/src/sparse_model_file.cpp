@@ -79,16 +79,8 @@ class SparseModelReader : public detail::YamlReader {
   SparseHarmonic term(const YAML::Node& node, const std::string& where, Eigen::Index n,
                       std::size_t k, std::map<int, std::size_t>& orders) const {
     require_keys(node, where, {"order", "cos", "sin"});
-    if (!node["order"]) fail(node, where + ".order", "missing");
     SparseHarmonic h;
-    h.order = integer(node["order"], where + ".order");
-    if (h.order <= 0)
-      fail(node["order"], where + ".order",
-           "must be a positive integer, got " + std::to_string(h.order));
-    if (auto [it, fresh] = orders.emplace(h.order, k); !fresh)
-      fail(node["order"], where + ".order",
-           "order " + std::to_string(h.order) + " already given in harmonics[" +
-               std::to_string(it->second) + "]");
+    h.order = detail::harmonic_order(*this, node, where, k, orders);
     for (const char* part : {"cos", "sin"}) {
       if (!node[part]) continue;
       SparseRowMatrix M = sparse(node[part], where + "." + part);

@@ -23,5 +23,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/floquetConfigVersio
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/floquetConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/floquetConfigVersion.cmake
-  cmake/FindLAPACKE.cmake cmake/FindSLICOT.cmake
+  cmake/FindLAPACKE.cmake cmake/FindSLICOT.cmake cmake/FindKLU.cmake
   DESTINATION ${FLOQUET_INSTALL_CMAKEDIR})

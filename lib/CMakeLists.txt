@@ -8,6 +8,7 @@ add_library(floquet_linalg
   src/lapack_linked.cpp
   src/product.cpp
   src/expmv.cpp
+  src/sparse_lu.cpp
 )
 add_library(floquet::linalg ALIAS floquet_linalg)
 floquet_precompile_headers(floquet_linalg)
@@ -18,7 +19,7 @@ set_target_properties(floquet_linalg PROPERTIES EXPORT_NAME linalg POSITION_INDE
 target_link_libraries(floquet_linalg
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:floquet_warnings> LAPACKE::LAPACKE SLICOT::SLICOT LAPACK::LAPACK
-    Threads::Threads)
+    KLU::KLU Threads::Threads)
 
 # The command-line programs link floquet_lapack_on_demand instead of LAPACK: its object defines
 # lapack_api() as the table of the plugin floquet_lapack.so, opened on first use, so that the

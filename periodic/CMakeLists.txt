@@ -40,6 +40,7 @@ add_library(floquet_periodic
   src/nonlinear_model_file.cpp
   src/periodic_lyapunov.cpp src/periodic_h2_norm.cpp src/stein_equation.cpp
   src/sparse_periodic_matrix.cpp src/sparse_model_file.cpp src/sparse_monodromy.cpp
+  src/implicit_sparse_monodromy.cpp src/hill_exponents.cpp
   src/leading_exponents.cpp
 )
 add_library(floquet::periodic ALIAS floquet_periodic)
@@ -57,5 +58,6 @@ target_link_libraries(floquet_periodic
 # UpperHessenbergEigen (Spectra 1.0.1); the location is Eigen's header, which the precompiled
 # header includes before any pragma could cover it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
-  set_source_files_properties(src/leading_exponents.cpp PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
+  set_source_files_properties(src/leading_exponents.cpp src/hill_exponents.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
 endif()

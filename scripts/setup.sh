@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev liblapacke-dev libopenblas-dev libopenblas-pthread-dev libslicot-dev gfortran
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
-  libboost-dev libmuparser-dev libspectra-dev python3-scipy python3-matplotlib
+  libboost-dev libmuparser-dev libspectra-dev libsuitesparse-dev python3-scipy python3-matplotlib
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
   clang clang-format libclang-rt-14-dev

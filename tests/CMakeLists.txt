@@ -49,7 +49,8 @@ add_executable(test_linalg
   lib/test_periodic_schur.cpp
   lib/test_gauss_legendre.cpp
   lib/test_product.cpp
-  lib/test_expmv.cpp)
+  lib/test_expmv.cpp
+  lib/test_sparse_lu.cpp)
 target_link_libraries(test_linalg PRIVATE floquet::linalg GTest::gtest_main floquet_warnings)
 floquet_add_gtests(test_linalg unit)
 floquet_precompile_headers(test_linalg TESTS)
@@ -74,6 +75,8 @@ add_executable(test_periodic
   periodic/test_atomic_file.cpp
   periodic/test_spectrum.cpp
   periodic/test_sparse_exponents.cpp
+  periodic/test_implicit_sparse_route.cpp
+  periodic/test_hill_exponents.cpp
   periodic/test_chart.cpp
   periodic/test_periodic_riccati.cpp
   periodic/test_periodic_lyapunov.cpp)
@@ -89,7 +92,10 @@ floquet_mark_slow(unit
   PolePlacement.AutomaticTableStopsAtTheCapWithAWarning
   LeadingExponents.TwentyThousandStatesFromMatrixMarketFiles
   LeadingExponents.AgreeWithTheDenseRouteOnACrowdedRotatedModel
-  LeadingExponents.BlockSubspaceIterationTakesOverWhenArnoldiStops)
+  LeadingExponents.BlockSubspaceIterationTakesOverWhenArnoldiStops
+  LeadingExponents.StiffModelTakesTheImplicitRouteAndIsExact
+  HillExponents.RandomSparseModelsAgreeWithEveryOtherRoute
+  HillExponents.TenLeadingOfARotatedSystemAreExact)
 
 add_executable(test_cli tools/test_cli.cpp tools/test_lqr_cli.cpp tools/test_cli_edges.cpp
   tools/test_sparse_cli.cpp)
@@ -263,6 +269,7 @@ if(FLOQUET_SANITIZE_THREAD)
     periodic/test_parametric_model.cpp
     periodic/test_nonlinear_model_file.cpp
     vehicle/test_paddle_force_map.cpp
+    periodic/test_implicit_sparse_route.cpp
     lib/test_expmv.cpp)
   target_include_directories(test_threads PRIVATE ${FLOQUET_TEST_SUPPORT_DIR})
   target_link_libraries(test_threads PRIVATE floquet::vehicle GTest::gtest_main floquet_warnings)
@@ -275,7 +282,8 @@ if(FLOQUET_SANITIZE_THREAD)
     ParametricModel.ConcurrentInstantiationGivesTheSequentialResults
     NonlinearModelFile.CopiesEvaluateCorrectlyFromSeveralThreads
     PaddleForceMap.MatchesTheSteadyStatesBetweenNodes
-    Expmv.ThreadsSplitTheRowsAndGiveBitIdenticalResults)
+    Expmv.ThreadsSplitTheRowsAndGiveBitIdenticalResults
+    ImplicitSparseMonodromy.FactorsOnThreadsAreBitIdentical)
   list(JOIN threaded_tests ":" threaded_filter)
   add_test(NAME ThreadSanitizer.threads COMMAND test_threads --gtest_filter=${threaded_filter})
   set_tests_properties(ThreadSanitizer.threads PROPERTIES

@@ -11,6 +11,7 @@
 
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
+#include "floquet/implicit_sparse_monodromy.hpp"
 #include "floquet/sparse_monodromy.hpp"
 
 namespace floquet {
@@ -24,7 +25,7 @@ constexpr Eigen::Index dense_below = 64;
 class MonodromyOperator {
  public:
   using Scalar = double;
-  explicit MonodromyOperator(const SparseMonodromy& phi) : phi_(phi) {}
+  explicit MonodromyOperator(const MonodromyAction& phi) : phi_(phi) {}
   Eigen::Index rows() const { return phi_.dimension(); }
   Eigen::Index cols() const { return phi_.dimension(); }
   void perform_op(const double* x_in, double* y_out) const {
@@ -32,28 +33,36 @@ class MonodromyOperator {
     y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
     const SparseMonodromyWork work = phi_.apply(y);
     products += work.products;
+    solves += work.solves;
+    factorizations += work.factorizations;
     exhausted = exhausted || work.terms_exhausted;
     ++applications;
   }
-  mutable long products = 0, applications = 0;
+  mutable long products = 0, applications = 0, solves = 0, factorizations = 0;
   mutable bool exhausted = false;
 
  private:
-  const SparseMonodromy& phi_;
+  const MonodromyAction& phi_;
 };
 
 // The eigenpairs of one step count.
 struct Level {
   int steps = 0;
   // The operator of this level (its generators' norms computed once), kept for the residuals.
-  std::shared_ptr<const SparseMonodromy> monodromy;
+  std::shared_ptr<const MonodromyAction> monodromy;
   Eigen::VectorXcd multipliers;
   Eigen::MatrixXcd vectors;      // unit columns
   bool complete = true;          // every requested Ritz value converged
   bool terms_exhausted = false;  // some exponential's series hit its term cap
   // Per value: |ln μ_i − ln ν| for the nearest ν of the level before (∞ at the first level).
   Eigen::VectorXd change;
-  long applications = 0, products = 0;
+  long applications = 0, products = 0, solves = 0, factorizations = 0;
+  void add(const SparseMonodromyWork& work) {
+    products += work.products;
+    solves += work.solves;
+    factorizations += work.factorizations;
+    terms_exhausted = terms_exhausted || work.terms_exhausted;
+  }
 };
 
 // The order of the result: decreasing modulus (real part of the exponent), then positive
@@ -93,13 +102,11 @@ Level sorted(Level level, Eigen::Index keep) {
 }
 
 // Small n: Φ from its action on I, every eigenpair.
-Level dense_level(const SparseMonodromy& phi, Eigen::Index keep) {
+Level dense_level(const MonodromyAction& phi, Eigen::Index keep) {
   Level level;
   level.steps = phi.steps();
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(phi.dimension(), phi.dimension());
-  const SparseMonodromyWork work = phi.apply(M);
-  level.products = work.products;
-  level.terms_exhausted = work.terms_exhausted;
+  level.add(phi.apply(M));
   level.applications = phi.dimension();
   Eigen::EigenSolver<Eigen::MatrixXd> eig(M);
   if (eig.info() != Eigen::Success) throw NumericalError("the dense eigensolver did not converge");
@@ -109,7 +116,7 @@ Level dense_level(const SparseMonodromy& phi, Eigen::Index keep) {
 }
 
 // Large n: implicitly restarted Arnoldi for `want` values of largest modulus.
-Level arnoldi_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index subspace,
+Level arnoldi_level(const MonodromyAction& phi, Eigen::Index want, Eigen::Index subspace,
                     const Eigen::VectorXd& start, const LeadingExponentOptions& options) {
   MonodromyOperator op(phi);
   Spectra::GenEigsSolver<MonodromyOperator> solver(op, want, subspace);
@@ -126,6 +133,8 @@ Level arnoldi_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index 
   level.vectors = solver.eigenvectors(level.multipliers.size()).colwise().normalized();
   level.applications = op.applications;
   level.products = op.products;
+  level.solves = op.solves;
+  level.factorizations = op.factorizations;
   level.terms_exhausted = op.exhausted;
   return sorted(std::move(level), want);
 }
@@ -142,7 +151,7 @@ constexpr double noise_resolution = 1e-14, steering_resolution = 1e-6;
 // Ritz vectors Arnoldi did find and seeded random vectors, and iterated until the `want` leading
 // Ritz pairs have residuals ‖ΦXv − θXv‖ ≤ ritz_tolerance |θ| ‖Xv‖. It converges like
 // |μ_{subspace+1} / μ_want| per iteration: slower than Arnoldi, but without its restarts.
-Level subspace_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index subspace,
+Level subspace_level(const MonodromyAction& phi, Eigen::Index want, Eigen::Index subspace,
                      const Level& partial, const LeadingExponentOptions& options) {
   const Eigen::Index n = phi.dimension();
   Eigen::MatrixXd start(n, subspace);
@@ -160,9 +169,7 @@ Level subspace_level(const SparseMonodromy& phi, Eigen::Index want, Eigen::Index
   level.complete = false;
   for (int iteration = 0; iteration < options.subspace_iterations; ++iteration) {
     Eigen::MatrixXd Y = Q;
-    const SparseMonodromyWork work = phi.apply(Y);
-    level.products += work.products;
-    level.terms_exhausted = level.terms_exhausted || work.terms_exhausted;
+    level.add(phi.apply(Y));
     level.applications += subspace;
     Eigen::EigenSolver<Eigen::MatrixXd> small(Q.transpose() * Y);
     if (small.info() != Eigen::Success)
@@ -221,18 +228,32 @@ std::complex<double> log_ratio_to_nearest(const Eigen::VectorXcd& mu, Eigen::Ind
   return j < 0 ? std::complex<double>(INFINITY, 0.0) : std::log(mu[i] / other[j]);
 }
 
-// The rule is time-symmetric (its error expands in h⁴, h⁶, …), so one Richardson step on the
-// log-multipliers of N and 2N steps leaves O(h⁶): ln μ_R = ln μ_2N + ln(μ_2N / μ_N) / 15.
-constexpr double richardson_divisor = 15.0;
+// One Richardson step on the log-multipliers of N and 2N steps of a rule of order p:
+// ln μ_R = ln μ_2N + ln(μ_2N / μ_N) / (2^p − 1). It leaves O(h^(p+2)) for the time-symmetric
+// exponential rule (p = 4, error in h⁴, h⁶, …) and O(h^(p+1)) for Radau IIA (p = 5).
+double richardson_divisor(const MonodromyAction& phi) {
+  return std::ldexp(1.0, phi.order()) - 1.0;
+}
+
+// The error estimates take the difference of two levels over 2^p − 1 for the symmetric rule, whose
+// next error term is two powers of h higher, and over 2^(p−1) − 1 for Radau IIA, whose next term
+// is only one power higher, so that its ratio approaches 2^p more slowly (on a 600-state rotated
+// model at 16 steps the 32/31 estimate fell up to 3e-4 relative short of the true error).
+double estimate_divisor(const MonodromyAction& phi) {
+  return std::ldexp(1.0, phi.symmetric() ? phi.order() : phi.order() - 1) - 1.0;
+}
 
 // ‖Φ x − μ x‖ / (|μ| ‖x‖) of each pair, Φ applied once to the block [Re X, Im X].
-Eigen::VectorXd residuals(const SparseMonodromy& phi, const Level& level, Eigen::Index count,
-                          long& applications, long& products) {
+Eigen::VectorXd residuals(const MonodromyAction& phi, const Level& level, Eigen::Index count,
+                          long& applications, SparseMonodromyWork& total) {
   const Eigen::Index n = phi.dimension();
   Eigen::MatrixXd block(n, 2 * count);
   block.leftCols(count) = level.vectors.leftCols(count).real();
   block.rightCols(count) = level.vectors.leftCols(count).imag();
-  products += phi.apply(block).products;
+  const SparseMonodromyWork work = phi.apply(block);
+  total.products += work.products;
+  total.solves += work.solves;
+  total.factorizations += work.factorizations;
   applications += 2 * count;
   Eigen::VectorXd r(count);
   for (Eigen::Index i = 0; i < count; ++i) {
@@ -276,12 +297,14 @@ bool LeadingExponentOptions::is_valid(std::string* why) const {
       .require(threads >= 0, "threads", "must be 0 (all cores) or positive")
       .require(subspace_iterations >= 0, "subspace_iterations",
                "must be 0 (no fallback) or positive")
+      .require(std::isfinite(implicit_stiffness) && implicit_stiffness > 0.0, "implicit_stiffness",
+               "must be a finite number > 0")
       .ok();
 }
 
 std::string LeadingExponentResult::brief_report() const {
   return status_report() + ": " + std::to_string(count) + " leading exponents of " +
-         std::to_string(dimension) + ", " + std::to_string(steps) + " steps, " +
+         std::to_string(dimension) + ", " + std::to_string(steps) + " " + route + " steps, " +
          std::to_string(operator_applications) + " applications of the monodromy, error estimate " +
          format_number(error_estimate);
 }
@@ -312,9 +335,21 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   LeadingExponentResult result;
   result.period = P;
   result.dimension = n;
+  result.stiffness = P * A.norm_bound();
+  const bool implicit =
+      options.route == SparseRoute::implicit ||
+      (options.route == SparseRoute::automatic && result.stiffness > options.implicit_stiffness);
+  result.route = implicit ? "implicit" : "exponential";
+  auto make_action = [&](int steps) -> std::shared_ptr<const MonodromyAction> {
+    if (!implicit) return std::make_shared<const SparseMonodromy>(A, steps, threads);
+    ImplicitMonodromyOptions settings;
+    settings.kept_factor_bytes = options.kept_factor_bytes;
+    settings.threads = threads;
+    return std::make_shared<const ImplicitSparseMonodromy>(A, steps, settings);
+  };
   auto solve = [&](int steps, const Eigen::VectorXd& start) {
-    const auto monodromy = std::make_shared<const SparseMonodromy>(A, steps, threads);
-    const SparseMonodromy& phi = *monodromy;
+    const std::shared_ptr<const MonodromyAction> monodromy = make_action(steps);
+    const MonodromyAction& phi = *monodromy;
     Level level =
         dense ? dense_level(phi, want) : arnoldi_level(phi, want, subspace, start, options);
     if (!level.complete && options.subspace_iterations > 0) {
@@ -329,6 +364,8 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
     level.monodromy = monodromy;
     result.operator_applications += level.applications;
     result.sparse_products += level.products;
+    result.linear_solves += level.solves;
+    result.factorizations += level.factorizations;
     return level;
   };
   auto start_from = [&](const Level& level) {
@@ -356,7 +393,8 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   };
   // The per-value discretization estimate (1/s) of what is returned.
   auto value_estimate = [&](const Level& finer, const Level& coarser, Eigen::Index i) {
-    return finer.change[i] / P / (asymptotic(finer, coarser, i) ? richardson_divisor : 1.0);
+    return finer.change[i] / P /
+           (asymptotic(finer, coarser, i) ? estimate_divisor(*finer.monodromy) : 1.0);
   };
 
   Level current = solve(first_steps(A, options), Eigen::VectorXd());
@@ -397,8 +435,14 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
           "a multiplier is out of the double range (|Re ω|·P above about 700): the sparse route "
           "applies Φ unscaled; use the dense route, or a shorter period");
 
+  SparseMonodromyWork residual_work;
   result.residuals =
-      residuals(*kept.monodromy, kept, count, result.operator_applications, result.sparse_products);
+      residuals(*kept.monodromy, kept, count, result.operator_applications, residual_work);
+  result.sparse_products += residual_work.products;
+  result.linear_solves += residual_work.solves;
+  result.factorizations += residual_work.factorizations;
+  const double divisor = richardson_divisor(*kept.monodromy),
+               cautious = estimate_divisor(*kept.monodromy);
   result.count = static_cast<int>(count);
   result.steps = kept.steps;
   const Level& other_level = options.steps > 0 ? finer : current;
@@ -410,12 +454,12 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
                           : log_ratio_to_nearest(kept.multipliers, i, current.multipliers);
     const bool extrapolated = asymptotic(finer, current, i);
     result.log_multipliers[i] =
-        std::log(kept.multipliers[i]) + (extrapolated ? step / richardson_divisor : 0.0);
-    // Fixed steps: |ω_N − ω_2N| is 15/16 of the N-step values' error in the asymptotic range of
-    // the h⁴ rule, so it is scaled up to that error.
+        std::log(kept.multipliers[i]) + (extrapolated ? step / divisor : 0.0);
+    // Fixed steps: |ω_N − ω_2N| is (2^p − 1)/2^p of the N-step values' error in the asymptotic
+    // range of an order-p rule, so it is scaled up to that error (p − 1 for Radau IIA, above).
     differences[i] = std::abs(step) / P *
-                     (options.steps > 0 ? 16.0 / 15.0
-                      : extrapolated    ? 1.0 / richardson_divisor
+                     (options.steps > 0 ? (cautious + 1.0) / cautious
+                      : extrapolated    ? 1.0 / cautious
                                         : 1.0);
   }
   result.multipliers = result.log_multipliers.array().exp();

@@ -221,4 +221,26 @@ SparseRowMatrix SparsePeriodicMatrix::at(double t) const {
   return out;
 }
 
+namespace {
+SparseRowMatrix on_pattern(const SparseRowMatrix& pattern, const Eigen::VectorXd& values) {
+  SparseRowMatrix out = pattern;
+  Eigen::Map<Eigen::VectorXd>(out.valuePtr(), out.nonZeros()) = values;
+  return out;
+}
+}  // namespace
+
+SparseRowMatrix SparsePeriodicMatrix::constant_term() const {
+  return on_pattern(pattern_, constant_);
+}
+
+SparseRowMatrix SparsePeriodicMatrix::cos_term(std::size_t index) const {
+  if (index >= cos_.size()) throw InputError("", "harmonic", "no term " + std::to_string(index));
+  return on_pattern(pattern_, cos_[index]);
+}
+
+SparseRowMatrix SparsePeriodicMatrix::sin_term(std::size_t index) const {
+  if (index >= sin_.size()) throw InputError("", "harmonic", "no term " + std::to_string(index));
+  return on_pattern(pattern_, sin_[index]);
+}
+
 }  // namespace floquet

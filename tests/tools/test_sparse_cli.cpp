@@ -119,4 +119,64 @@ TEST(SparseCli, ABrokenFileOnTheAutomaticRouteGivesTheSparseReadersMessage) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// x' = A(t) x with A = diag(−1e6, −1 + cos t), P = 2π: exponents −1e6 and −1 exactly. P·‖A‖₁ is
+// 6e6, so the implicit route is chosen without being asked, and the leading exponent is exact.
+TEST(SparseCli, AStiffModelTakesTheImplicitRouteAndSaysSo) {
+  TemporaryFolder folder;
+  const auto model = folder.path() / "stiff.yaml";
+  std::ofstream(model) << "format: floquet-model/1\nname: stiff\nperiod: 6.283185307179586\n"
+                          "A:\n  constant: [[-1e6, 0], [0, -1]]\n  harmonics:\n"
+                          "    - {order: 1, cos: [[0, 0], [0, 1]], sin: [[0, 0], [0, 0]]}\n";
+  const CliRun r = run_cli(FLOQUET_CLI, {"exponents", model.string(), "--leading", "1", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"route\": \"implicit\"", "\"method\": \"sparse-radau5-arnoldi\"",
+                          "\"stiffness\": ", "\"linear_solves\": ", "\"factorizations\": "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  const auto got = complex_list(r.out, "exponents");
+  ASSERT_EQ(got.size(), 1u) << r.out;
+  EXPECT_LT(std::abs(got[0] - std::complex<double>(-1.0, 0.0)), 1e-9) << r.out;
+  const CliRun table = run_cli(FLOQUET_CLI, {"exponents", model.string(), "--leading", "1"});
+  EXPECT_NE(table.out.find("Radau IIA with KLU"), std::string::npos) << table.out;
+}
+
+// --method hill on the shipped unstable Mathieu model: both negative real multipliers (exponents
+// ±0.0995 + i, on the strip's edge) and the Hill keys.
+TEST(SparseCli, HillMethodGivesTheDenseExponentsWithItsKeys) {
+  const std::string model = std::string(FLOQUET_EXAMPLES_DIR) + "/mathieu-unstable.yaml";
+  const CliRun hill = run_cli(FLOQUET_CLI, {"exponents", model, "--method", "hill", "--json"});
+  ASSERT_EQ(hill.exit_code, 0) << hill.err;
+  for (const char* key : {"\"method\": \"hill\"", "\"harmonics\": ", "\"shift\": ",
+                          "\"rejected\": ", "\"tail_energy\": ", "\"converged\": true"})
+    EXPECT_NE(hill.out.find(key), std::string::npos) << key << "\n" << hill.out;
+  const CliRun dense = run_cli(FLOQUET_CLI, {"exponents", model, "--json"});
+  ASSERT_EQ(dense.exit_code, 0) << dense.err;
+  const auto got = complex_list(hill.out, "exponents");
+  const auto expected = complex_list(dense.out, "exponents");
+  ASSERT_EQ(got.size(), 2u) << hill.out;
+  ASSERT_EQ(expected.size(), 2u) << dense.out;
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_LT(std::abs(got[i] - expected[i]), 1e-9) << i << "\n" << hill.out << dense.out;
+}
+
+TEST(SparseCli, RouteAndHillOptionsOutOfPlaceExitTwo) {
+  const std::string examples = FLOQUET_EXAMPLES_DIR;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> requests = {
+      {{"exponents", examples + "/mathieu-stable.yaml", "--harmonics", "8"}, "--harmonics"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--shift", "0"}, "--shift"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--route", "implicit"}, "--route"},
+      {{"exponents", examples + "/meissner.yaml", "--method", "hill"}, "harmonic form"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--method", "hill", "--steps", "8"},
+       "--steps"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--leading", "1", "--route", "fast"},
+       "--route"}};
+  for (const auto& [request, expected] : requests) {
+    const CliRun r = run_cli(FLOQUET_CLI, request);
+    EXPECT_EQ(r.exit_code, 2) << request[2] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.err.rfind("floquet: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct ExponentsArguments {
   int leading = 0;   // --leading K: the sparse route
   int subspace = 0;  // --subspace M
   int initial_steps = 0;
+  std::string route = "auto";  // --route
+  int harmonics = 0;           // --harmonics (Hill)
+  bool tolerance_given = false, max_steps_given = false;
+  double shift = std::numeric_limits<double>::quiet_NaN();  // --shift (Hill)
 };
 
 // |Θ| = exp(Re ln Θ), written in scientific form when it is far from 1.
@@ -153,6 +158,24 @@ class TemporaryFile {
   std::string path_;
 };
 
+// --method hill: the harmonic-balance cross-check, on the model read sparse.
+int run_hill_route(const ExponentsArguments& args) {
+  if (!args.settings.empty())
+    throw InputError("", "--set", "not with --method hill, which reads a model at its defaults");
+  if (!args.plot.empty()) throw InputError("", "--plot", "not available with --method hill");
+  if (args.steps > 0) throw InputError("", "--steps", "not with --method hill (no time steps)");
+  HillRequest request;
+  request.count = args.leading;
+  request.harmonics = args.harmonics;
+  request.shift = args.shift;
+  // The Hill route's spectral accuracy levels off near 1e-12 (the eigenproblem's conditioning),
+  // so its tolerance is not the monodromy routes' 1e-10 unless asked for.
+  request.tolerance = args.tolerance_given ? args.tolerance : 1e-8;
+  request.json = args.json;
+  request.allow_unconverged = args.allow_unconverged;
+  return run_hill_exponents(load_sparse_model(args.model), request);
+}
+
 // --leading K, or a model too large for the dense route.
 int run_sparse_route(const ExponentsArguments& args, std::optional<SparseModel> model) {
   if (!args.settings.empty())
@@ -162,8 +185,7 @@ int run_sparse_route(const ExponentsArguments& args, std::optional<SparseModel> 
   if (!args.plot.empty()) throw InputError("", "--plot", "not available with the sparse route");
   if (args.method != "magnus6")
     throw InputError("", "--method",
-                     "the sparse route has its own rule (commutator-free Magnus-4); leave "
-                     "--method out");
+                     "the sparse route has its own rules (see --route); leave --method out");
   if (!model) model = load_sparse_model(args.model);
   LeadingRequest request;
   if (args.leading > 0) {
@@ -179,9 +201,13 @@ int run_sparse_route(const ExponentsArguments& args, std::optional<SparseModel> 
   request.subspace = args.subspace;
   request.initial_steps = args.initial_steps;
   request.steps = args.steps;
-  request.max_steps = std::min(args.max_steps, 1 << 14);
+  // The sparse route's own default cap (2^14 steps) unless --max-steps was given.
+  request.max_steps = args.max_steps_given ? args.max_steps : 1 << 14;
   request.json = args.json;
   request.allow_unconverged = args.allow_unconverged;
+  request.route = args.route == "implicit"      ? SparseRoute::implicit
+                  : args.route == "exponential" ? SparseRoute::exponential
+                                                : SparseRoute::automatic;
   return run_leading_exponents(*model, request);
 }
 
@@ -203,11 +229,14 @@ Action add_exponents_command(CLI::App& app) {
                   "max(this x scale, 10 x its absolute error estimate) of zero is 'marginal' "
                   "(scale: the largest |exponent|, at least 1/P)")
       ->check(floquet::cli::non_negative_number);
-  sub->add_option("--max-steps", args->max_steps, "cap of the automatic step count")
+  sub->add_option("--max-steps", args->max_steps,
+                  "cap of the automatic step count (the sparse route: 16384 unless given)")
       ->check(floquet::cli::positive_number);
   sub->add_option("--method", args->method,
                   "step rule: magnus6 (default, order 6), magnus4 (4), midpoint (2), pim (1, the "
-                  "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column)");
+                  "Cai-Gu-Zhong method), pim-richardson (2), npass (adaptive RKF78 per column), or "
+                  "hill (no steps: the harmonic-balance eigenproblem, a cross-check; "
+                  "docs/sparse-models.md)");
   sub->add_flag("--json", args->json, "print one JSON object instead of the table");
   sub->add_option("--leading", args->leading,
                   "only the K multipliers of largest modulus, by the sparse route (Matrix Market "
@@ -221,16 +250,37 @@ Action add_exponents_command(CLI::App& app) {
   sub->add_option("--initial-steps", args->initial_steps,
                   "sparse route: the first step count of the doubling; 0 = automatic")
       ->check(floquet::cli::whole_number_in(0, 1 << 14));
+  sub->add_option("--route", args->route,
+                  "sparse route: exponential (commutator-free Magnus-4 with expmv), implicit "
+                  "(Radau IIA with KLU, for stiff models) or auto (implicit when P·sup‖A(t)‖₁ > "
+                  "1e4)")
+      ->check(CLI::IsMember({"auto", "exponential", "implicit"}))
+      ->default_str("auto");
   add_set_option(*sub, args->settings);
   add_allow_unconverged_flag(*sub, args->allow_unconverged);
   sub->add_option("--plot", args->plot,
                   "also draw the multipliers against the unit circle into this PNG file "
                   "(tools/plot/plot_multipliers.py, needs python3-matplotlib)");
 
-  return [args]() {
+  sub->add_option("--harmonics", args->harmonics,
+                  "--method hill: the harmonics H of the truncation; 0 = automatic (doubled until "
+                  "two truncations agree)")
+      ->check(floquet::cli::whole_number_in(0, 4096));
+  sub->add_option("--shift", args->shift,
+                  "--method hill: the K exponents nearest this real shift (1/s) instead of the K "
+                  "of largest real part");
+  return [args, sub]() {
+    args->tolerance_given = sub->count("--tol") > 0;
+    args->max_steps_given = sub->count("--max-steps") > 0;
+    if (args->method == "hill") return run_hill_route(*args);
+    if (args->harmonics > 0 || !std::isnan(args->shift))
+      throw InputError("", args->harmonics > 0 ? "--harmonics" : "--shift",
+                       "only with --method hill");
     std::optional<SparseModel> large;
     if (args->leading == 0 && args->settings.empty()) large = large_sparse_model(args->model);
     if (args->leading > 0 || large) return run_sparse_route(*args, std::move(large));
+    if (args->route != "auto")
+      throw InputError("", "--route", "only with the sparse route (--leading K)");
     if (!args->plot.empty()) check_plot_path(args->plot);
     const Model model = load_model_with_settings(args->model, args->settings);
     ExponentOptions options;

@@ -19,10 +19,10 @@ void print_table(const SparseModel& model, const LeadingExponentResult& r, doubl
               model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
               static_cast<long>(model.A.nonzeros()), r.period);
   std::printf(
-      "method: sparse (commutator-free Magnus-4 + Arnoldi), leading %d, steps: %d, "
+      "method: sparse (%s + Arnoldi), leading %d, steps: %d, "
       "applications of the monodromy: %ld, error estimate: %.2e (tolerance %.1e)%s\n\n",
-      r.count, r.steps, r.operator_applications, r.error_estimate, tolerance,
-      r.converged() ? "" : "  NOT CONVERGED");
+      r.route == "implicit" ? "Radau IIA with KLU" : "commutator-free Magnus-4", r.count, r.steps,
+      r.operator_applications, r.error_estimate, tolerance, r.converged() ? "" : "  NOT CONVERGED");
   std::printf("  %3s  %-36s %-18s %-40s %-10s %s\n", "#", "multiplier", "|multiplier|",
               "exponent (1/s)", "error", "converged");
   for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
@@ -40,11 +40,15 @@ std::string leading_json(const SparseModel& model, const LeadingExponentResult& 
   w.key("n").value(static_cast<long long>(r.dimension));
   w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
   w.key("period").value(r.period);
-  w.key("method").value("sparse-cf4-arnoldi");
+  w.key("method").value(r.route == "implicit" ? "sparse-radau5-arnoldi" : "sparse-cf4-arnoldi");
+  w.key("route").value(r.route);
+  w.key("stiffness").value(r.stiffness);
   w.key("leading").value(r.count);
   w.key("steps").value(r.steps);
   w.key("operator_applications").value(static_cast<long long>(r.operator_applications));
   w.key("sparse_products").value(static_cast<long long>(r.sparse_products));
+  w.key("linear_solves").value(static_cast<long long>(r.linear_solves));
+  w.key("factorizations").value(static_cast<long long>(r.factorizations));
   w.key("error_estimate").value(r.error_estimate);
   w.key("absolute_error_estimate").value(r.absolute_error_estimate);
   w.key("tolerance").value(tolerance);
@@ -86,6 +90,7 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
   options.tolerance = request.tolerance;
   options.steps = request.steps;
   options.max_steps = request.max_steps;
+  options.route = request.route;
   const auto start = std::chrono::steady_clock::now();
   options.progress = [&](const LeadingExponentProgress& p) {
     const double seconds =
@@ -101,6 +106,73 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
     std::cout << leading_json(model, result, options.tolerance);
   else
     print_table(model, result, options.tolerance);
+  for (const std::string& warning : result.warnings)
+    std::cerr << "floquet: warning: " << warning << "\n";
+  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
+}
+
+namespace {
+
+void print_hill_table(const SparseModel& model, const HillResult& r, double tolerance) {
+  std::printf("model: %s (n = %ld, %ld nonzeros, period = %.10g s)\n",
+              model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
+              static_cast<long>(model.A.nonzeros()), r.period);
+  std::printf(
+      "method: Hill (harmonic balance, %d harmonics, shift %.6g 1/s), %d values, %d family "
+      "members or artefacts rejected, error estimate: %.2e (tolerance %.1e)%s\n\n",
+      r.harmonics, r.shift, r.count, r.rejected, r.error_estimate, tolerance,
+      r.converged() ? "" : "  NOT CONVERGED");
+  std::printf("  %3s  %-36s %-18s %-40s %-10s %s\n", "#", "multiplier", "|multiplier|",
+              "exponent (1/s)", "error", "tail energy");
+  for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
+    std::printf("  %3ld  %-36s %-18.10g %-40s %-10.1e %.1e\n", static_cast<long>(i + 1),
+                complex_text(r.multipliers[i], 12).c_str(), std::abs(r.multipliers[i]),
+                complex_text(r.exponents[i], 14).c_str(), r.absolute_errors[i], r.tail_energy[i]);
+}
+
+std::string hill_json(const SparseModel& model, const HillResult& r, double tolerance) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("model").value(model.name);
+  w.key("n").value(static_cast<long long>(r.dimension));
+  w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
+  w.key("period").value(r.period);
+  w.key("method").value("hill");
+  w.key("leading").value(r.count);
+  w.key("harmonics").value(r.harmonics);
+  w.key("shift").value(r.shift);
+  w.key("rejected").value(r.rejected);
+  w.key("error_estimate").value(r.error_estimate);
+  w.key("tolerance").value(tolerance);
+  w.key("converged").value(r.converged());
+  w.key("multipliers");
+  write_complex_list(w, r.multipliers);
+  w.key("exponents");
+  write_complex_list(w, r.exponents);
+  w.key("absolute_errors");
+  write_real_list(w, r.absolute_errors);
+  w.key("tail_energy");
+  write_real_list(w, r.tail_energy);
+  w.key("warnings");
+  write_string_list(w, r.warnings);
+  w.end_object();
+  return w.str() + "\n";
+}
+
+}  // namespace
+
+int run_hill_exponents(const SparseModel& model, const HillRequest& request) {
+  HillOptions options;
+  options.count = request.count > 0 ? request.count
+                                    : static_cast<int>(std::min<Eigen::Index>(10, model.A.rows()));
+  options.harmonics = request.harmonics;
+  options.shift = request.shift;
+  options.tolerance = request.tolerance;
+  const HillResult result = hill_exponents(model.A, options);
+  if (request.json)
+    std::cout << hill_json(model, result, options.tolerance);
+  else
+    print_hill_table(model, result, options.tolerance);
   for (const std::string& warning : result.warnings)
     std::cerr << "floquet: warning: " << warning << "\n";
   return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 
+#include "floquet/hill_exponents.hpp"
 #include "floquet/leading_exponents.hpp"
 #include "floquet/sparse_model_file.hpp"
 
@@ -21,6 +23,7 @@ struct LeadingRequest {
   int max_steps = 1 << 14;
   bool json = false;
   bool allow_unconverged = false;
+  SparseRoute route = SparseRoute::automatic;
 };
 
 // Above this dimension `floquet exponents` takes the sparse route without being asked: the dense
@@ -34,5 +37,17 @@ std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path)
 
 // Computes and prints; returns the exit code (1 when not converged unless allowed).
 int run_leading_exponents(const SparseModel& model, const LeadingRequest& request);
+
+// `floquet exponents MODEL --method hill`: the Hill route's exponents (count: --leading, default
+// min(10, n)), as a table or JSON with the keys of the sparse route that apply.
+struct HillRequest {
+  int count = 0;  // 0: min(10, n)
+  int harmonics = 0;
+  double shift = std::numeric_limits<double>::quiet_NaN();
+  double tolerance = 1e-8;
+  bool json = false;
+  bool allow_unconverged = false;
+};
+int run_hill_exponents(const SparseModel& model, const HillRequest& request);
 
 }  // namespace floquet::cli

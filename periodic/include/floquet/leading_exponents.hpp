@@ -1,8 +1,10 @@
 // The K Floquet multipliers of largest modulus (the K least stable Poincaré exponents) of a large
 // sparse x' = A(t) x, from the action of the monodromy matrix alone: implicitly restarted Arnoldi
 // (Spectra's GenEigsSolver, with locking of converged Ritz values; block subspace iteration as
-// the fallback) on X ↦ Φ(P, 0) X applied by SparseMonodromy, the step count doubled until two
-// levels agree. Memory O(nnz·K + n·m), m the
+// the fallback) on X ↦ Φ(P, 0) X, the step count doubled until two levels agree. The action is
+// the exponential route (SparseMonodromy: commutator-free Magnus-4 with expmv) or, for stiff
+// models, the implicit route (ImplicitSparseMonodromy: Radau IIA with KLU), chosen from the
+// stiffness P·sup‖A(t)‖₁. Memory O(nnz·K + n·m), m the
 // Krylov dimension; Φ is never formed.
 //
 //   const floquet::SparseModel model = floquet::load_sparse_model("big.yaml");
@@ -12,6 +14,7 @@
 //   std::puts(r.brief_report().c_str());   // "converged: 10 leading exponents, 64 steps, ..."
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +31,12 @@ struct LeadingExponentProgress {
   int steps = 0;                   // of the finer level just finished (from the second level on)
   long operator_applications = 0;  // Φ·v so far, all levels
   double error_estimate = 0.0;     // relative, against the level before
+};
+
+enum class SparseRoute {
+  automatic,    // implicit when P · sup_t ‖A(t)‖₁ exceeds implicit_stiffness
+  exponential,  // SparseMonodromy
+  implicit,     // ImplicitSparseMonodromy
 };
 
 struct LeadingExponentOptions {
@@ -48,8 +57,16 @@ struct LeadingExponentOptions {
   // When Arnoldi has not converged after max_restarts: at most this many iterations of block
   // subspace iteration on the Krylov-dimension block (0: no fallback), with a warning.
   int subspace_iterations = 2000;
-  // Threads of the sparse products; 0: all cores. Results are bit-identical for any count.
+  // Threads of the sparse products (and of the implicit route's factorizations); 0: all cores.
+  // Results are bit-identical for any count.
   int threads = 0;
+  SparseRoute route = SparseRoute::automatic;
+  // The exponential route spends about P·‖A‖₁ / 2 sparse products per vector and period (its
+  // sub-steps keep h‖A‖₁ ≤ 2); above this the implicit route's factorizations cost less.
+  double implicit_stiffness = 1e4;
+  // The implicit route keeps every step's factors when they fit this many bytes (two step counts
+  // are alive at once, so about twice this at the peak).
+  std::size_t kept_factor_bytes = std::size_t{1} << 29;
   std::function<void(const LeadingExponentProgress&)> progress;  // after each level, if set
 
   bool is_valid(std::string* why) const;
@@ -64,13 +81,18 @@ struct LeadingExponentResult : Outcome {
   // ‖Φ x_i − μ_i x_i‖ / (|μ_i| ‖x_i‖) at the finer step count, and the per-value error estimate
   // (1/s): the residual divided by P plus the step-doubling difference |ω_i(N) − ω_i(2N)|,
   // divided by 15 in automatic mode for an extrapolated value (the error of the 2N values, which
-  // the extrapolated ones are well within: the rule's error expands in h⁴, h⁶, …), times 16/15
-  // with fixed steps (the N-step values' error in the asymptotic range).
+  // the extrapolated ones are well within: the exponential rule's error expands in h⁴, h⁶, …;
+  // 31 on the implicit route, whose error expands in h⁵, h⁶, …), times 16/15 (32/31) with fixed
+  // steps (the N-step values' error in the asymptotic range).
   Eigen::VectorXd residuals, absolute_errors;
   std::vector<bool> converged_values;  // absolute_errors[i] ≤ tolerance · scale
   int steps = 0;
   long operator_applications = 0;  // Φ applied to one vector, all levels and the residuals
   long sparse_products = 0;        // sparse-matrix × vector products
+  std::string route;               // "exponential" or "implicit"
+  double stiffness = 0.0;          // P · sup_t ‖A(t)‖₁ (its bound over the terms)
+  long linear_solves = 0;          // sparse LU block solves (implicit route)
+  long factorizations = 0;         // sparse LU factorizations (implicit route)
   double error_estimate = 0.0;     // max_i absolute_errors[i] / scale
   double absolute_error_estimate = 0.0;
 

@@ -24,11 +24,28 @@ namespace floquet {
 
 // The work of one application.
 struct SparseMonodromyWork {
-  long products = 0;  // sparse-matrix × block products
+  long products = 0;        // sparse-matrix × block products
+  long solves = 0;          // sparse LU solves of a block (the implicit route)
+  long factorizations = 0;  // sparse LU factorizations (the implicit route, when not kept)
   bool terms_exhausted = false;
 };
 
-class SparseMonodromy {
+// What the leading-value solvers need of a monodromy action: X ← Φ(P, 0) X on a block, and the
+// order of its step rule for the step doubling's error estimate and extrapolation.
+class MonodromyAction {
+ public:
+  virtual ~MonodromyAction() = default;
+  virtual Eigen::Index dimension() const = 0;
+  virtual int steps() const = 0;
+  // The global order p of the rule and whether it is time-symmetric (its error then expands in
+  // h^p, h^(p+2), …, else in h^p, h^(p+1), …).
+  virtual int order() const = 0;
+  virtual bool symmetric() const = 0;
+  // X ← Φ(P, 0) X for a block X with n rows. Thread-safe.
+  virtual SparseMonodromyWork apply(Eigen::Ref<Eigen::MatrixXd> X) const = 0;
+};
+
+class SparseMonodromy final : public MonodromyAction {
  public:
   // steps ≥ 1 equal steps over [0, P); each sparse product on up to `threads` threads (results
   // bit-identical for any count). A must outlive the object. Throws InputError for steps < 1,
@@ -38,11 +55,13 @@ class SparseMonodromy {
   // the generators' values.
   SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int threads = 1);
 
-  Eigen::Index dimension() const { return A_->rows(); }
-  int steps() const { return steps_; }
+  Eigen::Index dimension() const override { return A_->rows(); }
+  int steps() const override { return steps_; }
+  int order() const override { return 4; }
+  bool symmetric() const override { return true; }
 
   // X ← Φ(P, 0) X for a block X with n rows. Thread-safe: state lives in the call.
-  SparseMonodromyWork apply(Eigen::Ref<Eigen::MatrixXd> X) const;
+  SparseMonodromyWork apply(Eigen::Ref<Eigen::MatrixXd> X) const override;
 
  private:
   const SparsePeriodicMatrix* A_;

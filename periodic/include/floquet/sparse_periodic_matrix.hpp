@@ -63,6 +63,11 @@ class SparsePeriodicMatrix {
                    SparseRowMatrix& out) const;
   // A(t) as a sparse matrix on the union pattern.
   SparseRowMatrix at(double t) const;
+  // The harmonic form's terms on the union pattern: A₀, and C_k, S_k of orders()[index]
+  // (zero matrices of a piecewise-constant A but its mean as A₀).
+  SparseRowMatrix constant_term() const;
+  SparseRowMatrix cos_term(std::size_t index) const;
+  SparseRowMatrix sin_term(std::size_t index) const;
 
  private:
   double period_ = 1.0;

@@ -76,9 +76,11 @@ SparseLu::SparseLu(std::shared_ptr<const SparseLuAnalysis> analysis, const Spars
   }
   numeric_ = numeric;
   // L and U of the diagonal blocks of the block triangular form, and the entries off them.
-  factor_entries_ = static_cast<std::size_t>(numeric->lnz) +
-                    static_cast<std::size_t>(numeric->unz) +
-                    static_cast<std::size_t>(numeric->nzoff);
+  const auto lu = static_cast<std::size_t>(numeric->lnz) + static_cast<std::size_t>(numeric->unz);
+  const auto off = static_cast<std::size_t>(numeric->nzoff);
+  factor_entries_ = lu + off;
+  bytes_ = 16 * lu + 12 * off + 40 * static_cast<std::size_t>(analysis_->rows()) +
+           static_cast<std::size_t>(numeric->worksize);
   klu_rcond(symbolic, numeric, &common);
   pivot_ratio_ = common.rcond;
 }

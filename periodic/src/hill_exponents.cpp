@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -104,31 +105,6 @@ SparseColumnMatrix hill_matrix(const SparsePeriodicMatrix& A, int H, double shif
   }
   assembly.add_derivative(2.0 * pi / A.period());
   return assembly.matrix(shift);
-}
-
-// An upper bound of every Re ω: the log norm of A(t) bounded term by term (Gershgorin on the
-// symmetric parts), plus 1/P so that σ is not itself an eigenvalue.
-double default_shift(const SparsePeriodicMatrix& A) {
-  const Eigen::Index n = A.rows();
-  auto symmetric = [](const SparseRowMatrix& M) {
-    return SparseRowMatrix(0.5 * (M + SparseRowMatrix(M.transpose())));
-  };
-  Eigen::VectorXd bound = Eigen::VectorXd::Zero(n);
-  const SparseRowMatrix S0 = symmetric(A.constant_term());
-  for (int r = 0; r < n; ++r)
-    for (SparseRowMatrix::InnerIterator it(S0, r); it; ++it)
-      bound[r] += it.col() == r ? it.value() : std::abs(it.value());
-  double harmonic_bound = 0.0;
-  for (std::size_t i = 0; i < A.orders().size(); ++i) {
-    const SparseRowMatrix C = symmetric(A.cos_term(i)), S = symmetric(A.sin_term(i));
-    Eigen::VectorXd rows = Eigen::VectorXd::Zero(n);
-    for (const SparseRowMatrix* M : {&C, &S})
-      for (int r = 0; r < n; ++r)
-        for (SparseRowMatrix::InnerIterator it(*M, r); it; ++it)
-          rows[r] += std::abs(it.value());
-    harmonic_bound += rows.maxCoeff();
-  }
-  return bound.maxCoeff() + harmonic_bound + 1.0 / A.period();
 }
 
 // Spectra's shift-solve concept: y = (L − σI)⁻¹ x by KLU.
@@ -311,12 +287,20 @@ HillLevel hill_level(const SparsePeriodicMatrix& A, int H, double shift, int wan
   for (;;) {
     HillLevel level =
         classify(A, H, shift, shifted, nearest_eigenpairs(shifted, shift, nev, options));
-    std::vector<Candidate> good = vouched(level, shift, leading && vouch, omega);
+    if (!vouch) return level;  // every value kept, by decreasing real part
+    std::vector<Candidate> good = vouched(level, shift, leading, omega);
     // At most 16 times the first request: beyond it the shift is too far from the exponents for
     // the guarantee to be cheap, and the values found are returned with a warning.
-    if (!vouch || static_cast<int>(good.size()) >= wanted || size < dense_hill_below ||
-        nev >= size - 2 || nev >= 16 * first) {
-      if (good.size() > static_cast<std::size_t>(wanted) + 1) good.resize(wanted + 1);
+    if (static_cast<int>(good.size()) >= wanted || size < dense_hill_below || nev >= size - 2 ||
+        nev >= 16 * first) {
+      // The first `wanted` in the order of selection (real part, or distance from σ), and the
+      // partner of a conjugate pair the cut would split (both are as near σ).
+      std::size_t count = std::min(good.size(), static_cast<std::size_t>(wanted));
+      if (count > 0 && count < good.size() &&
+          std::abs(good[count].exponent - std::conj(good[count - 1].exponent)) <=
+              1e-8 * std::abs(good[count - 1].exponent))
+        ++count;
+      good.resize(count);
       std::stable_sort(good.begin(), good.end(), [](const Candidate& a, const Candidate& b) {
         return before(a.exponent, b.exponent);
       });
@@ -344,8 +328,9 @@ bool HillOptions::is_valid(std::string* why) const {
 }
 
 std::string HillResult::brief_report() const {
-  return status_report() + ": " + std::to_string(count) + " exponents nearest " +
-         format_number(shift) + " 1/s, " + std::to_string(harmonics) +
+  return status_report() + ": " + std::to_string(count) +
+         (leading ? " leading exponents (shift " : " exponents nearest the shift ") +
+         format_number(shift) + (leading ? " 1/s)" : " 1/s") + ", " + std::to_string(harmonics) +
          " harmonics (n(2H+1) = " + std::to_string(dimension * (2 * harmonics + 1)) +
          "), error estimate " + format_number(error_estimate);
 }
@@ -362,19 +347,41 @@ HillResult hill_exponents(const SparsePeriodicMatrix& A, const HillOptions& opti
   result.period = A.period();
   result.dimension = n;
   const bool leading = std::isnan(options.shift);
-  result.shift = leading ? default_shift(A) : options.shift;
+  result.leading = leading;
+  const SpectralBounds bounds = A.spectral_bounds();
+  // An upper bound of every Re ω (Bendixson on A(t), averaged: Re ω ≤ max_t λ_max of the
+  // symmetric part), plus 1/P so that σ is not itself an eigenvalue.
+  result.shift = leading ? bounds.highest_symmetric + 1.0 / A.period() : options.shift;
   const int K = options.count;
+  const double omega = 2.0 * pi / A.period();
+  // A mode oscillating at β (|β| ≤ the skew bound) has its strip member's eigenvector centred
+  // near harmonic β/Ω; it must sit below the top quarter, where values count as artefacts.
+  const double centre = bounds.skew_norm / omega + A.highest_order();
+  const int resolving = static_cast<int>(std::min(1e9, std::ceil(4.0 * centre / 3.0)));
   // The coarser level (H/2) must hold the 3K + 4 candidates Arnoldi looks for.
   auto holds = [&](int harmonics) { return n * (2 * std::max(1, harmonics / 2) + 1) >= 3 * K + 6; };
-  int H = options.harmonics > 0 ? options.harmonics : std::max(8, 4 * A.highest_order());
+  int H = options.harmonics > 0
+              ? options.harmonics
+              : std::max({8, 4 * A.highest_order(), std::min(resolving, options.max_harmonics)});
   while (options.harmonics == 0 && !holds(H) && 2 * H <= options.max_harmonics)
     H *= 2;
   if (!holds(H))
-    throw InputError("", "count",
+    throw InputError("", options.harmonics > 0 ? "harmonics" : "count",
                      std::to_string(K) + " values need more than " + std::to_string(H) +
                          " harmonics of " + std::to_string(n) +
-                         " states give; use the dense "
-                         "route");
+                         " states give (raise the harmonics, or use the dense route)");
+  // KLU indexes with int: the truncated matrix's rows and entries must fit.
+  const double entries =
+      (2.0 * H + 1.0) * (static_cast<double>(A.nonzeros()) * (1 + 4 * A.orders().size()) + 3.0 * n);
+  if (entries >= static_cast<double>(std::numeric_limits<int>::max()))
+    throw InputError("", "harmonics",
+                     "the Hill matrix of " + std::to_string(H) + " harmonics would have " +
+                         format_number(entries) +
+                         " entries, beyond the int indices of the sparse LU");
+  if (H < resolving)
+    result.warn(std::to_string(H) + " harmonics resolve modes oscillating up to about " +
+                format_number(0.75 * H * omega) + " rad/s, and A's skew part allows " +
+                format_number(bounds.skew_norm) + ": a faster mode could be missing");
   // The level below (H/2, at least 1) gives the estimate of a fixed H; automatic doubling
   // compares consecutive levels.
   HillLevel coarse = hill_level(A, std::max(1, H / 2), result.shift, K, leading, false, options);
@@ -402,11 +409,7 @@ HillResult hill_exponents(const SparsePeriodicMatrix& A, const HillOptions& opti
     fine = hill_level(A, H, result.shift, K, leading, true, options);
     relative = estimate(fine, coarse);
   }
-  std::size_t count = std::min<std::size_t>(fine.kept.size(), static_cast<std::size_t>(K));
-  if (count < fine.kept.size() && count > 0) {  // complete a cut conjugate pair
-    const auto last = fine.kept[count - 1].exponent, next = fine.kept[count].exponent;
-    if (last.imag() > 0.0 && std::abs(next - std::conj(last)) <= 1e-8 * std::abs(last)) ++count;
-  }
+  const std::size_t count = fine.kept.size();  // K, or K + 1 for a cut pair (hill_level)
   result.harmonics = H;
   result.count = static_cast<int>(count);
   result.rejected = fine.rejected;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -20,9 +22,8 @@ const double radau_a[3][3] = {
     {(296.0 + 169.0 * root6) / 1800.0, (88.0 + 7.0 * root6) / 360.0, (-2.0 - 3.0 * root6) / 225.0},
     {(16.0 - root6) / 36.0, (16.0 + root6) / 36.0, 1.0 / 9.0}};
 
-// Bytes a kept factor entry costs: a double and an int index, which KLU packs into 16-byte units
-// (on the 20000-state stiff test system 1e6 + 1.8e6 entries per step took about 40 MB).
-constexpr std::size_t bytes_per_factor_entry = 16;
+// Other steps' factors may fill in more than the first one's (partial pivoting): a margin.
+constexpr double fill_margin = 1.25;
 
 }  // namespace
 
@@ -39,8 +40,12 @@ ImplicitSparseMonodromy::ImplicitSparseMonodromy(const SparsePeriodicMatrix& A, 
   if (options.threads < 1)
     throw InputError("", "threads", "must be at least 1, got " + std::to_string(options.threads));
   const Eigen::Index n = A.rows();
-  if (3 * n + 1 > Eigen::Index{1} << 30)
-    throw InputError("", "A", "too large for the implicit route's int-indexed factorization");
+  // KLU indexes with int: the stage matrix's 3n rows and 9(nnz + n) entries must fit.
+  if (9 * (A.nonzeros() + n) >= Eigen::Index{std::numeric_limits<int>::max()})
+    throw InputError("", "A",
+                     "too large for the implicit route (its 3n × 3n stage matrix would have " +
+                         std::to_string(9 * (A.nonzeros() + n)) +
+                         " entries, beyond the int indices of the sparse LU)");
 
   // The pattern of A ∪ I, row by row: (row, column, index of A's value or −1).
   const SparseRowMatrix a0 = A.at(0.0);
@@ -85,13 +90,14 @@ ImplicitSparseMonodromy::ImplicitSparseMonodromy(const SparsePeriodicMatrix& A, 
 
   std::unique_ptr<linalg::SparseLu> first = factor(0);
   factor_entries_ = first->factor_entries();
-  const double kept_bytes = static_cast<double>(factor_entries_) * bytes_per_factor_entry * steps;
+  const double kept_bytes = fill_margin * static_cast<double>(first->bytes()) * steps;
   if (kept_bytes > static_cast<double>(options.kept_factor_bytes)) return;
   factors_.resize(static_cast<std::size_t>(steps));
   factors_[0] = std::move(first);
-  // Each step's factorization is independent of the others: contiguous ranges on threads.
+  // Each step's factorization is independent of the others: thread w takes steps w + 1, w + 1 +
+  // threads, …
   const int threads = std::min(options.threads, steps);
-  std::vector<std::string> failures(static_cast<std::size_t>(threads));
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
   {
     std::vector<std::jthread> workers;
     for (int w = 0; w < threads; ++w)
@@ -99,13 +105,13 @@ ImplicitSparseMonodromy::ImplicitSparseMonodromy(const SparsePeriodicMatrix& A, 
         try {
           for (int k = 1 + w; k < steps; k += threads)
             factors_[k] = factor(k);
-        } catch (const std::exception& e) {
-          failures[w] = e.what();
+        } catch (...) {
+          failures[w] = std::current_exception();  // rethrown as it was, below
         }
       });
   }
-  for (const std::string& failure : failures)
-    if (!failure.empty()) throw NumericalError(failure);
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 void ImplicitSparseMonodromy::stage_matrix(int k, linalg::SparseColumnMatrix& M) const {

@@ -335,7 +335,10 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   LeadingExponentResult result;
   result.period = P;
   result.dimension = n;
-  result.stiffness = P * A.norm_bound();
+  // Dissipative stiffness only: a fast oscillation is what the exponential route resolves and an
+  // L-stable implicit step would damp away.
+  const SpectralBounds bounds = A.spectral_bounds();
+  result.stiffness = P * std::max(0.0, -bounds.lowest_symmetric);
   const bool implicit =
       options.route == SparseRoute::implicit ||
       (options.route == SparseRoute::automatic && result.stiffness > options.implicit_stiffness);
@@ -477,6 +480,16 @@ LeadingExponentResult leading_exponents(const SparsePeriodicMatrix& A,
   }
   result.absolute_error_estimate =
       result.absolute_errors.size() ? result.absolute_errors.maxCoeff() : 0.0;
+  // Radau IIA's |R(iy)| ≈ 3/|y| for |y| ≫ 1: a mode oscillating faster than about 1/h is damped
+  // away at both step counts alike, so the doubling cannot see that it is missing.
+  const double h = P / kept.steps;
+  if (implicit && h * bounds.skew_norm > 1.0)
+    result.warn(
+        "the implicit steps (h = " + format_number(h) +
+        " s) damp modes oscillating faster than about 1/h, and A's skew part allows up to " +
+        format_number(bounds.skew_norm) +
+        " rad/s: a lightly damped fast mode could be missing from the leading values (more "
+        "steps: --initial-steps)");
   result.error_estimate = result.absolute_error_estimate / scale;
   if (!current.complete || !finer.complete)
     result.warn("neither Arnoldi (" + std::to_string(options.max_restarts) +

@@ -52,10 +52,11 @@ SparseMonodromy::SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int t
       norms_.push_back(linalg::shifted_norm(generator));
       const double substeps = h * norms_.back().norm1 / expmv_.max_scaled_norm;
       if (!(substeps <= static_cast<double>(expmv_.max_substeps)))
-        throw NumericalError("the explicit sparse route would need " + format_number(substeps) +
-                             " exponential sub-steps per step (h·‖A − μI‖₁ = " +
-                             format_number(h * norms_.back().norm1) +
-                             "): the model is too stiff for it (use the implicit route)");
+        throw NumericalError(
+            "the explicit sparse route would need " + format_number(substeps) +
+            " exponential sub-steps per step (h·‖A − μI‖₁ = " +
+            format_number(h * norms_.back().norm1) +
+            "): the model is too stiff for it (use the implicit route: --route implicit)");
     }
   }
 }

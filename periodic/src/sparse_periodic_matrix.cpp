@@ -229,6 +229,56 @@ SparseRowMatrix on_pattern(const SparseRowMatrix& pattern, const Eigen::VectorXd
 }
 }  // namespace
 
+SpectralBounds SparsePeriodicMatrix::spectral_bounds() const {
+  const Eigen::Index n = rows();
+  auto parts = [&](const Eigen::VectorXd& values, bool centre, Eigen::VectorXd& low,
+                   Eigen::VectorXd& high, double& skew) {
+    const SparseRowMatrix M = on_pattern(pattern_, values);
+    const SparseRowMatrix T = M.transpose();
+    const SparseRowMatrix sym = 0.5 * (M + T), anti = 0.5 * (M - T);
+    for (int r = 0; r < n; ++r) {
+      double diagonal = 0.0, off = 0.0;
+      for (SparseRowMatrix::InnerIterator it(sym, r); it; ++it) {
+        if (it.col() == r)
+          diagonal += it.value();
+        else
+          off += std::abs(it.value());
+      }
+      // A harmonic term swings both ways: its diagonal counts with either sign.
+      if (!centre) off += std::abs(diagonal), diagonal = 0.0;
+      low[r] += diagonal - off;
+      high[r] += diagonal + off;
+    }
+    skew += one_norm(anti);
+  };
+  SpectralBounds bounds;
+  if (!pieces_.empty()) {  // the pieces' own bounds, the widest of them
+    bounds.lowest_symmetric = INFINITY, bounds.highest_symmetric = -INFINITY;
+    for (const Eigen::VectorXd& piece : pieces_) {
+      Eigen::VectorXd low = Eigen::VectorXd::Zero(n), high = low;
+      double skew = 0.0;
+      parts(piece, true, low, high, skew);
+      bounds.lowest_symmetric = std::min(bounds.lowest_symmetric, low.minCoeff());
+      bounds.highest_symmetric = std::max(bounds.highest_symmetric, high.maxCoeff());
+      bounds.skew_norm = std::max(bounds.skew_norm, skew);
+    }
+    return bounds;
+  }
+  Eigen::VectorXd low = Eigen::VectorXd::Zero(n), high = low;
+  parts(constant_, true, low, high, bounds.skew_norm);
+  double swing = 0.0, swing_skew = 0.0;
+  for (std::size_t k = 0; k < orders_.size(); ++k)
+    for (const Eigen::VectorXd* term : {&cos_[k], &sin_[k]}) {
+      Eigen::VectorXd l = Eigen::VectorXd::Zero(n), h = l;
+      parts(*term, false, l, h, swing_skew);
+      swing += h.maxCoeff();
+    }
+  bounds.lowest_symmetric = low.minCoeff() - swing;
+  bounds.highest_symmetric = high.maxCoeff() + swing;
+  bounds.skew_norm += swing_skew;
+  return bounds;
+}
+
 SparseRowMatrix SparsePeriodicMatrix::constant_term() const {
   return on_pattern(pattern_, constant_);
 }

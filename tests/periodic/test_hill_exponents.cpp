@@ -61,12 +61,19 @@ TEST(HillExponents, AgreeWithTheDenseRouteOnTheShippedHarmonicExamples) {
     options.tolerance = 1e-8;
     const floquet::HillResult hill = floquet::hill_exponents(sparse.A, options);
     EXPECT_TRUE(hill.converged()) << entry.path() << ": " << hill.brief_report();
+    ASSERT_EQ(hill.count, options.count) << entry.path() << ": " << hill.brief_report();
     const double scale = std::max(1.0 / model.period, dense.exponents.cwiseAbs().maxCoeff());
+    // Each value matched to its own dense exponent, so repeated ones must come out repeated.
+    std::vector<bool> used(static_cast<std::size_t>(dense.exponents.size()), false);
     for (Eigen::Index i = 0; i < hill.count; ++i) {
       double nearest = INFINITY;
-      for (Eigen::Index j = 0; j < dense.exponents.size(); ++j)
-        nearest =
-            std::min(nearest, strip_distance(hill.exponents[i], dense.exponents[j], model.period));
+      Eigen::Index match = -1;
+      for (Eigen::Index j = 0; j < dense.exponents.size(); ++j) {
+        const double d = strip_distance(hill.exponents[i], dense.exponents[j], model.period);
+        if (!used[static_cast<std::size_t>(j)] && d < nearest) nearest = d, match = j;
+      }
+      ASSERT_GE(match, 0) << entry.path();
+      used[static_cast<std::size_t>(match)] = true;
       EXPECT_LT(nearest, 1e-7 * scale)
           << entry.path() << " value " << i << ": " << hill.exponents[i];
     }
@@ -78,20 +85,47 @@ TEST(HillExponents, AgreeWithTheDenseRouteOnTheShippedHarmonicExamples) {
   EXPECT_EQ(compared, 9);
 }
 
-// Smooth A: the truncation error falls faster than any power of 1/H.
+// Smooth A: the truncation error falls faster than any power of 1/H. A strongly pumped damped
+// Mathieu oscillator (x'' + 0.1 x' + (3 + 16 cos 2t) x = 0, P = π), against the dense route
+// (error estimate 2e-14): 6 harmonics leave 3e-10, 8 leave 3e-14.
 TEST(HillExponents, ConvergeSpectrallyInTheHarmonics) {
-  const auto model = floquet::testing::rotated_sparse_model(40, 1, 2, 4.0, 13);
+  Eigen::MatrixXd A0(2, 2), C(2, 2);
+  A0 << 0, 1, -3, -0.1;
+  C << 0, 0, -16, 0;
+  const floquet::PeriodicMatrix dense_A =
+      floquet::PeriodicMatrix::harmonic(floquet::pi, A0, {{1, C, Eigen::MatrixXd::Zero(2, 2)}});
+  floquet::ExponentOptions precise;
+  precise.tolerance = 1e-13;
+  const floquet::ExponentResult dense = floquet::poincare_exponents(dense_A, precise);
+  const SparsePeriodicMatrix A = SparsePeriodicMatrix::from_dense(dense_A);
   floquet::HillOptions options;
-  options.count = 2;
+  options.count = 1;
   std::vector<double> errors;
-  for (int H : {2, 4, 8}) {
+  for (int H : {6, 8, 12}) {
     options.harmonics = H;
-    const floquet::HillResult r = floquet::hill_exponents(model.A(), options);
-    errors.push_back(strip_distance(r.exponents[0], model.exponents[0], model.period));
+    const floquet::HillResult r = floquet::hill_exponents(A, options);
+    ASSERT_EQ(r.count, 1) << r.brief_report();
+    errors.push_back(std::abs(r.exponents[0] - dense.exponents[0]));
   }
-  // The rotated system is exactly one harmonic deep: by H = 4 it is resolved to rounding.
-  EXPECT_LT(errors[1], 1e-10);
-  EXPECT_LT(errors[2], 1e-10);
+  EXPECT_GT(errors[0], 1e-11);             // six harmonics do not resolve it
+  EXPECT_LT(errors[1], 1e-3 * errors[0]);  // two more take off three digits and more
+  EXPECT_LT(errors[2], 1e-12);             // then rounding
+}
+
+// With a shift the values nearest it, a conjugate pair cut by K completed: K = 3 near −0.1 of
+// the rotated system are the pairs −0.1 ± 0.4i and −0.2 ± 0.8i (its bulk is farther away).
+TEST(HillExponents, AShiftGivesTheValuesNearestIt) {
+  const auto model = floquet::testing::rotated_sparse_model(200, 2, 6, 8.0, 17);
+  floquet::HillOptions options;
+  options.count = 3;
+  options.shift = -0.1;
+  const floquet::HillResult r = floquet::hill_exponents(model.A(), options);
+  EXPECT_TRUE(r.converged()) << r.brief_report();
+  EXPECT_FALSE(r.leading);
+  ASSERT_EQ(r.count, 4) << r.brief_report();
+  const std::complex<double> expected[] = {{-0.1, 0.4}, {-0.1, -0.4}, {-0.2, 0.8}, {-0.2, -0.8}};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(std::abs(r.exponents[i] - expected[i]), 1e-9) << i << ": " << r.exponents[i];
 }
 
 // A seeded random sparse model: a stable diagonal, four entries per row in A₀ and in each of two

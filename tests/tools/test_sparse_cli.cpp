@@ -168,7 +168,11 @@ TEST(SparseCli, RouteAndHillOptionsOutOfPlaceExitTwo) {
       {{"exponents", examples + "/mathieu-stable.yaml", "--method", "hill", "--steps", "8"},
        "--steps"},
       {{"exponents", examples + "/mathieu-stable.yaml", "--leading", "1", "--route", "fast"},
-       "--route"}};
+       "--route"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--method", "hill", "--route", "implicit"},
+       "--route"},
+      {{"exponents", examples + "/mathieu-stable.yaml", "--method", "hill", "--max-steps", "64"},
+       "--max-steps"}};
   for (const auto& [request, expected] : requests) {
     const CliRun r = run_cli(FLOQUET_CLI, request);
     EXPECT_EQ(r.exit_code, 2) << request[2] << ": " << r.err;

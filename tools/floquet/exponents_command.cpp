@@ -164,9 +164,15 @@ int run_hill_route(const ExponentsArguments& args) {
     throw InputError("", "--set", "not with --method hill, which reads a model at its defaults");
   if (!args.plot.empty()) throw InputError("", "--plot", "not available with --method hill");
   if (args.steps > 0) throw InputError("", "--steps", "not with --method hill (no time steps)");
+  if (args.initial_steps > 0 || args.max_steps_given)
+    throw InputError("", args.initial_steps > 0 ? "--initial-steps" : "--max-steps",
+                     "not with --method hill (no time steps; --harmonics sets its truncation)");
+  if (args.route != "auto")
+    throw InputError("", "--route", "not with --method hill (the routes step the monodromy)");
   HillRequest request;
   request.count = args.leading;
   request.harmonics = args.harmonics;
+  request.subspace = args.subspace;
   request.shift = args.shift;
   // The Hill route's spectral accuracy levels off near 1e-12 (the eigenproblem's conditioning),
   // so its tolerance is not the monodromy routes' 1e-10 unless asked for.

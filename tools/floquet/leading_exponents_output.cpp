@@ -118,10 +118,10 @@ void print_hill_table(const SparseModel& model, const HillResult& r, double tole
               model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
               static_cast<long>(model.A.nonzeros()), r.period);
   std::printf(
-      "method: Hill (harmonic balance, %d harmonics, shift %.6g 1/s), %d values, %d family "
+      "method: Hill (harmonic balance, %d harmonics, shift %.6g 1/s), %d %s, %d family "
       "members or artefacts rejected, error estimate: %.2e (tolerance %.1e)%s\n\n",
-      r.harmonics, r.shift, r.count, r.rejected, r.error_estimate, tolerance,
-      r.converged() ? "" : "  NOT CONVERGED");
+      r.harmonics, r.shift, r.count, r.leading ? "leading values" : "values nearest the shift",
+      r.rejected, r.error_estimate, tolerance, r.converged() ? "" : "  NOT CONVERGED");
   std::printf("  %3s  %-36s %-18s %-40s %-10s %s\n", "#", "multiplier", "|multiplier|",
               "exponent (1/s)", "error", "tail energy");
   for (Eigen::Index i = 0; i < r.exponents.size(); ++i)
@@ -166,6 +166,7 @@ int run_hill_exponents(const SparseModel& model, const HillRequest& request) {
   options.count = request.count > 0 ? request.count
                                     : static_cast<int>(std::min<Eigen::Index>(10, model.A.rows()));
   options.harmonics = request.harmonics;
+  options.subspace = request.subspace;
   options.shift = request.shift;
   options.tolerance = request.tolerance;
   const HillResult result = hill_exponents(model.A, options);

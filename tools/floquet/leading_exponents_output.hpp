@@ -43,6 +43,7 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
 struct HillRequest {
   int count = 0;  // 0: min(10, n)
   int harmonics = 0;
+  int subspace = 0;  // Arnoldi's Krylov dimension, 0: automatic
   double shift = std::numeric_limits<double>::quiet_NaN();
   double tolerance = 1e-8;
   bool json = false;

@@ -5,16 +5,17 @@
 // a sparse real matrix of n(2H + 1) rows whose blocks couple harmonics k and k ± m through A's
 // order-m terms. Every exponent appears as a family ω + ijΩ (j = −H … H); the eigenvalues nearest a
 // real shift σ are found by shift-invert Arnoldi (Spectra's GenEigsRealShiftSolver, the
-// shifted L factored by KLU; below 600 rows every eigenpair densely), each is brought into the
-// strip −Ω/2 < Im ω ≤ Ω/2, and of the members of a family the one whose eigenvector is most
-// concentrated in the low harmonics is kept (the others are counted as rejected). Truncation
-// artefacts (eigenvectors with more than 1e-3 of their energy in the top quarter of the
-// harmonics) are dropped. H is doubled until two truncations (H/2 and H) agree.
+// shifted L factored by KLU; below 600 rows every eigenpair densely). Of each family the one
+// member in the strip −Ω/2 < Im ω ≤ Ω/2 is kept (repeated exponents keep their multiplicity; a
+// negative real multiplier's two edge members ω ± iΩ/2 count once); the others are counted as
+// rejected, as are truncation artefacts (eigenvectors with more than 1e-3 of their energy in the
+// top quarter of the harmonics). H starts high enough for A's fastest possible oscillation (its
+// skew part's bound) to be resolved and is doubled until two truncations (H/2 and H) agree.
 //
 //   floquet::HillOptions options;
-//   options.count = 4;                                  // the 4 exponents nearest the shift
+//   options.count = 4;                                  // the 4 leading exponents
 //   const floquet::HillResult r = floquet::hill_exponents(A, options);
-//   std::puts(r.brief_report().c_str());   // "converged: 4 exponents, 16 harmonics, ..."
+//   std::puts(r.brief_report().c_str());   // "converged: 4 leading exponents (shift 2.3 1/s), ..."
 #pragma once
 
 #include <limits>
@@ -36,7 +37,8 @@ struct HillOptions {
   // its strip member within √((σ − r)² + (Ω/2)²) of σ.
   // A number σ (1/s): the K exponents nearest σ (e.g. near the stability boundary, σ = 0).
   double shift = std::numeric_limits<double>::quiet_NaN();
-  int harmonics = 0;  // H; 0: automatic, doubled from max(8, 4·highest order)
+  // H; 0: automatic, doubled from max(8, 4·highest order, ⌈(4/3)(skew bound/Ω + highest order)⌉)
+  int harmonics = 0;
   int max_harmonics = 512;
   double tolerance = 1e-8;  // relative, as LeadingExponentResult::error_estimate
   int subspace = 0;         // Arnoldi's Krylov dimension; 0: max(2·candidates + 1, 20)
@@ -48,8 +50,9 @@ struct HillResult : Outcome {
   double period = 0.0;
   Eigen::Index dimension = 0;  // n
   int count = 0;
-  int harmonics = 0;                        // H of the values returned
-  double shift = 0.0;                       // σ used
+  int harmonics = 0;    // H of the values returned
+  double shift = 0.0;   // σ used
+  bool leading = true;  // the K of largest real part (no shift given), else the K nearest σ
   Eigen::VectorXcd exponents, multipliers;  // decreasing real part, positive imaginary first
   // Per value (1/s): |ω(H) − ω(H/2)| + the Ritz residual ‖L v − ω v‖ / ‖v‖.
   Eigen::VectorXd absolute_errors;

@@ -29,11 +29,12 @@
 namespace floquet {
 
 struct ImplicitMonodromyOptions {
-  // The factors of every step are kept when their entries × 16 bytes fit this (else each
-  // application factors every step again, with the same result). The step doubling holds two
-  // step counts at once, so the route's peak is about twice this.
+  // The factors of every step are kept when 1.25 × the steps × the first step's factor memory
+  // (linalg::SparseLu::bytes) fit this; else each application factors every step again, one after
+  // the other, with the same result. The step doubling holds two step counts at once, so the
+  // route's peak is about twice this.
   std::size_t kept_factor_bytes = std::size_t{1} << 29;
-  // The steps' factorizations run on this many threads (each is independent; the same result).
+  // The kept factors are computed on this many threads (each is independent; the same result).
   int threads = 1;
 };
 

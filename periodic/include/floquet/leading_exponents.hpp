@@ -4,7 +4,7 @@
 // the fallback) on X ↦ Φ(P, 0) X, the step count doubled until two levels agree. The action is
 // the exponential route (SparseMonodromy: commutator-free Magnus-4 with expmv) or, for stiff
 // models, the implicit route (ImplicitSparseMonodromy: Radau IIA with KLU), chosen from the
-// stiffness P·sup‖A(t)‖₁. Memory O(nnz·K + n·m), m the
+// dissipative stiffness. Memory O(nnz·K + n·m), m the
 // Krylov dimension; Φ is never formed.
 //
 //   const floquet::SparseModel model = floquet::load_sparse_model("big.yaml");
@@ -34,7 +34,8 @@ struct LeadingExponentProgress {
 };
 
 enum class SparseRoute {
-  automatic,    // implicit when P · sup_t ‖A(t)‖₁ exceeds implicit_stiffness
+  automatic,    // implicit when the stiffness (LeadingExponentResult::stiffness) exceeds
+                // implicit_stiffness
   exponential,  // SparseMonodromy
   implicit,     // ImplicitSparseMonodromy
 };
@@ -62,7 +63,8 @@ struct LeadingExponentOptions {
   int threads = 0;
   SparseRoute route = SparseRoute::automatic;
   // The exponential route spends about P·‖A‖₁ / 2 sparse products per vector and period (its
-  // sub-steps keep h‖A‖₁ ≤ 2); above this the implicit route's factorizations cost less.
+  // sub-steps keep h‖A‖₁ ≤ 2); when strongly damped modes make that large (stiffness above
+  // this), the implicit route's factorizations cost less.
   double implicit_stiffness = 1e4;
   // The implicit route keeps every step's factors when they fit this many bytes (two step counts
   // are alive at once, so about twice this at the peak).
@@ -81,19 +83,22 @@ struct LeadingExponentResult : Outcome {
   // ‖Φ x_i − μ_i x_i‖ / (|μ_i| ‖x_i‖) at the finer step count, and the per-value error estimate
   // (1/s): the residual divided by P plus the step-doubling difference |ω_i(N) − ω_i(2N)|,
   // divided by 15 in automatic mode for an extrapolated value (the error of the 2N values, which
-  // the extrapolated ones are well within: the exponential rule's error expands in h⁴, h⁶, …;
-  // 31 on the implicit route, whose error expands in h⁵, h⁶, …), times 16/15 (32/31) with fixed
-  // steps (the N-step values' error in the asymptotic range).
+  // the extrapolated ones are well within: the exponential rule's error expands in h⁴, h⁶, …; on
+  // the implicit route, whose error expands in h⁵, h⁶, …, the values are extrapolated with 1/31
+  // but estimated with the same 1/15, the next term being only one power higher), times 16/15
+  // with fixed steps (the N-step values' error in the asymptotic range).
   Eigen::VectorXd residuals, absolute_errors;
   std::vector<bool> converged_values;  // absolute_errors[i] ≤ tolerance · scale
   int steps = 0;
   long operator_applications = 0;  // Φ applied to one vector, all levels and the residuals
   long sparse_products = 0;        // sparse-matrix × vector products
   std::string route;               // "exponential" or "implicit"
-  double stiffness = 0.0;          // P · sup_t ‖A(t)‖₁ (its bound over the terms)
-  long linear_solves = 0;          // sparse LU block solves (implicit route)
-  long factorizations = 0;         // sparse LU factorizations (implicit route)
-  double error_estimate = 0.0;     // max_i absolute_errors[i] / scale
+  // P times a bound of the fastest decay, −min_t λ_min((A + Aᵀ)/2) (Gershgorin on the terms),
+  // the dissipative stiffness; oscillation does not count (the implicit steps would damp it).
+  double stiffness = 0.0;
+  long linear_solves = 0;       // sparse LU block solves (implicit route)
+  long factorizations = 0;      // sparse LU factorizations (implicit route)
+  double error_estimate = 0.0;  // max_i absolute_errors[i] / scale
   double absolute_error_estimate = 0.0;
 
   // "converged: 10 leading exponents, 128 steps, 412 applications of the monodromy, ..."

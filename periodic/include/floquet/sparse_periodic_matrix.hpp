@@ -28,6 +28,14 @@ struct SparseHarmonic {
   SparseRowMatrix sin;
 };
 
+// Bounds over the period from A's terms (Gershgorin on the symmetric parts, 1-norms of the skew
+// parts): every eigenvalue λ of (A(t) + A(t)ᵀ)/2 lies in [lowest_symmetric, highest_symmetric]
+// and ‖(A(t) − A(t)ᵀ)/2‖₂ ≤ skew_norm, for every t (Bendixson: Re λ(A(t)) lies in the first
+// interval, |Im λ(A(t))| ≤ skew_norm).
+struct SpectralBounds {
+  double lowest_symmetric = 0.0, highest_symmetric = 0.0, skew_norm = 0.0;
+};
+
 class SparsePeriodicMatrix {
  public:
   SparsePeriodicMatrix() = default;
@@ -63,6 +71,7 @@ class SparsePeriodicMatrix {
                    SparseRowMatrix& out) const;
   // A(t) as a sparse matrix on the union pattern.
   SparseRowMatrix at(double t) const;
+  SpectralBounds spectral_bounds() const;
   // The harmonic form's terms on the union pattern: A₀, and C_k, S_k of orders()[index]
   // (zero matrices of a piecewise-constant A but its mean as A₀).
   SparseRowMatrix constant_term() const;

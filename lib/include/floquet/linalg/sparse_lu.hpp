@@ -57,8 +57,12 @@ class SparseLu {
   // B ← M⁻¹ B for a block of right-hand sides (n rows, column-major).
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;
   // Entries of the L and U factors of the diagonal blocks and of the blocks off them (KLU's
-  // block triangular form); each costs a value and an index, 12–16 bytes.
+  // block triangular form).
   std::size_t factor_entries() const { return factor_entries_; }
+  // The factorization's memory: L and U in KLU's 16-byte units, the off-block entries (a value
+  // and an index), the per-row permutations, pointers, pivots and scale factors (about 40 bytes
+  // a row) and the solve's workspace.
+  std::size_t bytes() const { return bytes_; }
   // min |u_ii| / max |u_ii| over U's diagonal (KLU's klu_rcond): a cheap warning sign of a
   // nearly singular matrix, not a condition number.
   double pivot_ratio() const { return pivot_ratio_; }
@@ -66,7 +70,7 @@ class SparseLu {
  private:
   std::shared_ptr<const SparseLuAnalysis> analysis_;
   void* numeric_ = nullptr;  // klu_numeric
-  std::size_t factor_entries_ = 0;
+  std::size_t factor_entries_ = 0, bytes_ = 0;
   double pivot_ratio_ = 0.0;
   mutable std::mutex solving_;
 };

@@ -10,6 +10,7 @@
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
 #include "floquet/linalg/errors.hpp"
+#include "step_count.hpp"
 
 namespace floquet {
 namespace {
@@ -30,13 +31,7 @@ constexpr double fill_margin = 1.25;
 ImplicitSparseMonodromy::ImplicitSparseMonodromy(const SparsePeriodicMatrix& A, int steps,
                                                  const ImplicitMonodromyOptions& options)
     : A_(&A), steps_(steps), h_(A.period() / std::max(steps, 1)) {
-  if (steps < 1) throw InputError("", "steps", "must be at least 1, got " + std::to_string(steps));
-  if (A.pieces() > 0 && steps % A.pieces() != 0)
-    throw InputError(
-        "", "steps",
-        "must be a multiple of the " + std::to_string(A.pieces()) +
-            " pieces of a piecewise-constant A (steps must not straddle a jump), got " +
-            std::to_string(steps));
+  detail::require_step_count(A, steps);
   if (options.threads < 1)
     throw InputError("", "threads", "must be at least 1, got " + std::to_string(options.threads));
   const Eigen::Index n = A.rows();

@@ -5,6 +5,7 @@
 
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
+#include "step_count.hpp"
 
 namespace floquet {
 namespace {
@@ -32,15 +33,9 @@ StepGenerators step_generators(int k, double h) {
 
 SparseMonodromy::SparseMonodromy(const SparsePeriodicMatrix& A, int steps, int threads)
     : A_(&A), steps_(steps) {
-  if (steps < 1) throw InputError("", "steps", "must be at least 1, got " + std::to_string(steps));
+  detail::require_step_count(A, steps);
   if (threads < 1)
     throw InputError("", "threads", "must be at least 1, got " + std::to_string(threads));
-  if (A.pieces() > 0 && steps % A.pieces() != 0)
-    throw InputError(
-        "", "steps",
-        "must be a multiple of the " + std::to_string(A.pieces()) +
-            " pieces of a piecewise-constant A (steps must not straddle a jump), got " +
-            std::to_string(steps));
   expmv_.threads = threads;
   const double h = A.period() / steps;
   SparseRowMatrix generator;

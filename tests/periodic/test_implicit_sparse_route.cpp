@@ -12,21 +12,17 @@
 #include "floquet/monodromy.hpp"
 #include "floquet/sparse_model_file.hpp"
 #include "rotated_sparse_model.hpp"
+#include "sparse_route_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace {
 
+using floquet::testing::small_harmonic_model;
+using floquet::testing::ten_leading;
+
 using floquet::ImplicitSparseMonodromy;
 using floquet::SparsePeriodicMatrix;
 using floquet::SparseRowMatrix;
-
-floquet::PeriodicMatrix small_harmonic_model() {
-  Eigen::MatrixXd A0(3, 3), C(3, 3), S(3, 3);
-  A0 << -0.4, 1.0, 0.0, -1.0, -0.3, 0.5, 0.2, 0.0, -0.8;
-  C << 0.3, 0.0, 0.1, 0.0, -0.2, 0.0, 0.4, 0.1, 0.0;
-  S << 0.0, 0.5, 0.0, -0.1, 0.0, 0.2, 0.0, 0.0, 0.3;
-  return floquet::PeriodicMatrix::harmonic(2.0, A0, {{1, C, S}, {2, 0.5 * S, 0.5 * C}});
-}
 
 // Radau IIA with three stages has order 5 at the step ends: the error falls ~32 times per halving.
 TEST(ImplicitSparseMonodromy, MatchesTheDenseMonodromyAtFifthOrder) {
@@ -96,13 +92,6 @@ TEST(ImplicitSparseMonodromy, BadStepCountsAreInputErrors) {
   Eigen::MatrixXd x = Eigen::MatrixXd::Ones(1, 1);
   ImplicitSparseMonodromy(pieces, 64).apply(x);
   EXPECT_NEAR(x(0, 0), std::exp(-1.5), 1e-12);
-}
-
-floquet::LeadingExponentOptions ten_leading() {
-  floquet::LeadingExponentOptions options;
-  options.count = 10;
-  options.tolerance = 1e-10;
-  return options;
 }
 
 // The rotated exact system with its bulk reaching −1e6 (P·‖A‖₁ ≈ 2e6): too stiff for the

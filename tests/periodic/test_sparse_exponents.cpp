@@ -16,20 +16,16 @@
 #include "floquet/sparse_monodromy.hpp"
 #include "random_periodic_model.hpp"
 #include "rotated_sparse_model.hpp"
+#include "sparse_route_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace {
 
+using floquet::testing::small_harmonic_model;
+using floquet::testing::ten_leading;
+
 using floquet::SparsePeriodicMatrix;
 using floquet::SparseRowMatrix;
-
-floquet::PeriodicMatrix small_harmonic_model() {
-  Eigen::MatrixXd A0(3, 3), C(3, 3), S(3, 3);
-  A0 << -0.4, 1.0, 0.0, -1.0, -0.3, 0.5, 0.2, 0.0, -0.8;
-  C << 0.3, 0.0, 0.1, 0.0, -0.2, 0.0, 0.4, 0.1, 0.0;
-  S << 0.0, 0.5, 0.0, -0.1, 0.0, 0.2, 0.0, 0.0, 0.3;
-  return floquet::PeriodicMatrix::harmonic(2.0, A0, {{1, C, S}, {2, 0.5 * S, 0.5 * C}});
-}
 
 TEST(SparsePeriodicMatrix, CombinationIsTheWeightedSumOfTheDenseValues) {
   const floquet::PeriodicMatrix dense = small_harmonic_model();
@@ -154,13 +150,6 @@ TEST(LeadingExponents, AgreeWithTheDenseRouteOnTheShippedExamples) {
     ++compared;
   }
   EXPECT_EQ(compared, 10);  // every shipped model, the piecewise-constant Meissner one included
-}
-
-floquet::LeadingExponentOptions ten_leading() {
-  floquet::LeadingExponentOptions options;
-  options.count = 10;
-  options.tolerance = 1e-10;
-  return options;
 }
 
 // Each leading exponent within 1e-8 of the exact one, relative to its modulus.

@@ -14,10 +14,23 @@
 namespace floquet::cli {
 namespace {
 
-void print_table(const SparseModel& model, const LeadingExponentResult& r, double tolerance) {
+// The first line of both tables and the first keys of both JSON objects.
+void print_model_line(const SparseModel& model) {
   std::printf("model: %s (n = %ld, %ld nonzeros, period = %.10g s)\n",
-              model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
-              static_cast<long>(model.A.nonzeros()), r.period);
+              model.name.empty() ? "(unnamed)" : model.name.c_str(),
+              static_cast<long>(model.A.rows()), static_cast<long>(model.A.nonzeros()),
+              model.A.period());
+}
+
+void write_model_keys(JsonWriter& w, const SparseModel& model) {
+  w.key("model").value(model.name);
+  w.key("n").value(static_cast<long long>(model.A.rows()));
+  w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
+  w.key("period").value(model.A.period());
+}
+
+void print_table(const SparseModel& model, const LeadingExponentResult& r, double tolerance) {
+  print_model_line(model);
   std::printf(
       "method: sparse (%s + Arnoldi), leading %d, steps: %d, "
       "applications of the monodromy: %ld, error estimate: %.2e (tolerance %.1e)%s\n\n",
@@ -36,10 +49,7 @@ std::string leading_json(const SparseModel& model, const LeadingExponentResult& 
                          double tolerance) {
   JsonWriter w;
   w.begin_object();
-  w.key("model").value(model.name);
-  w.key("n").value(static_cast<long long>(r.dimension));
-  w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
-  w.key("period").value(r.period);
+  write_model_keys(w, model);
   w.key("method").value(r.route == "implicit" ? "sparse-radau5-arnoldi" : "sparse-cf4-arnoldi");
   w.key("route").value(r.route);
   w.key("stiffness").value(r.stiffness);
@@ -114,9 +124,7 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
 namespace {
 
 void print_hill_table(const SparseModel& model, const HillResult& r, double tolerance) {
-  std::printf("model: %s (n = %ld, %ld nonzeros, period = %.10g s)\n",
-              model.name.empty() ? "(unnamed)" : model.name.c_str(), static_cast<long>(r.dimension),
-              static_cast<long>(model.A.nonzeros()), r.period);
+  print_model_line(model);
   std::printf(
       "method: Hill (harmonic balance, %d harmonics, shift %.6g 1/s), %d %s, %d family "
       "members or artefacts rejected, error estimate: %.2e (tolerance %.1e)%s\n\n",
@@ -133,10 +141,7 @@ void print_hill_table(const SparseModel& model, const HillResult& r, double tole
 std::string hill_json(const SparseModel& model, const HillResult& r, double tolerance) {
   JsonWriter w;
   w.begin_object();
-  w.key("model").value(model.name);
-  w.key("n").value(static_cast<long long>(r.dimension));
-  w.key("nonzeros").value(static_cast<long long>(model.A.nonzeros()));
-  w.key("period").value(r.period);
+  write_model_keys(w, model);
   w.key("method").value("hill");
   w.key("leading").value(r.count);
   w.key("harmonics").value(r.harmonics);

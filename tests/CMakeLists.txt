@@ -145,6 +145,7 @@ floquet_mark_slow(unit AquaSimulator.Table22SteadySpeeds AquaAgreement.Simulated
   StraightSwim.TrimReachesTheSpeedOnAPeriodicSymmetricOrbit
   VehicleLinearization.SixZeroExponentsBothMethodsAgreeExactRowsCouple
   MiacTuning.VehicleGainsMeetTheOvershootLimitAreLocallyOptimalAndAreTheDefaults MiacController.IdealForceSurgeStepSettles
+  MiacPaddleLoop.SurgeStepSettlesWithTheHeadingHeldAndAnUnbiasedEstimate
   ClosedLoop.Table42GainsLoseTheAttitudeThroughThePaddlesTheRetunedGainsHoldIt)
 # (each trims the straight swim first, ~2.5 s)
 floquet_mark_slow(unit FloquetControllerSwim.ControlledModesDecayAtThePlacedRateOnTheLinearPlant

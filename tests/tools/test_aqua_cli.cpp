@@ -315,6 +315,8 @@ TEST(AquaCli, ControlAndCompareRejectBadInputWithOneLineAndNoFiles) {
       {control({"--controller", "pid", "--reference", ragged}), "ragged.csv:3: u_d: expected 2"},
       {control({"--controller", "pid", "--maneuver", "surge-step", "--pid-gains", "table"}),
        "--pid-gains"},
+      {control({"--controller", "miac", "--maneuver", "surge-step", "--miac-law", "fast"}),
+       "--miac-law"},
       {control({"--controller", "pid", "--maneuver", "surge-step", "--update-interval", "0"}),
        "--update-interval"},
       {control({"--controller", "pid", "--maneuver", "surge-step", "--duration", "-1"}),

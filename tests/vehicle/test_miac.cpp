@@ -234,6 +234,74 @@ TEST(MiacController, CancelledRowsKeepOnlyThoseRowsOfTheModelTerm) {
   EXPECT_LT((f - expected).norm(), 1e-12 * expected.norm());
 }
 
+// The plant the linear model describes: v' = A (v − v₀) + B (f − f₀), its trim (v₀, f₀) a
+// motion with a force (as the linearization's straight swim at 0.5 m/s is). The MIAC drives it
+// with the cancelled loop (PID on e_v only: the position reference is the position itself).
+struct TrimmedPlantRun {
+  double first_force_error = 0.0;  // |f − (f₀ − B⁻¹A(v − v₀) + K_d e_v)| at the first update
+  double max_epsilon = 0.0;  // largest ‖ε‖ = ‖v − v₀ − x̂‖ (or ‖v − x̂‖) over the updates
+  double A_hat_drift = 0.0;      // ‖Â − A‖ at the end
+  double final_deviation = 0.0;  // ‖v − v₀‖ at the end
+};
+
+TrimmedPlantRun run_on_trimmed_plant(const aqua::MiacOptions& o, const Vector6& v0,
+                                     const Vector6& f0) {
+  const aqua::VehicleParameters p;
+  const Matrix6 A = known_plant_A(), M = aqua::mass_matrix(p.body), B = M.inverse();
+  const aqua::MiacController miac(p, synthetic_model(p, A), o);
+  aqua::ControllerInput in = sample_input(0.0);
+  in.reference.position = in.eta;  // e_s = 0: only K_d e_v of the PID acts
+  in.reference.velocity = v0;
+  in.nu = v0 + (Vector6() << 0.1, -0.05, 0.02, 0.1, -0.1, 0.05).finished();
+  aqua::ControllerState s = miac.initial_state(in);
+  TrimmedPlantRun run;
+  const double dt = 0.05;
+  for (int k = 0; k <= 200; ++k) {
+    in.t = k * dt;
+    const Vector6 f = miac.update(in, k == 0 ? 0.0 : dt, s);
+    if (k == 0)
+      run.first_force_error =
+          (f - (f0 - M * A * (in.nu - v0) + o.pid.Kd.cwiseProduct(v0 - in.nu))).norm();
+    run.max_epsilon = std::max(run.max_epsilon, miac.diagnostics(s)[6]);
+    for (int j = 0; j < 10; ++j)  // the plant over dt under the held force
+      in.nu = v0 + rk4_linear(A, B, in.nu - v0, f - f0, dt / 10);
+  }
+  run.A_hat_drift = (miac.estimate(s).A_hat - A).norm();
+  run.final_deviation = (in.nu - v0).norm();
+  return run;
+}
+
+TEST(MiacController, AboutTheTrimTheParallelModelIsThePlantAndTheCancellationAddsTheTrimForce) {
+  const Vector6 v0 = (Vector6() << 0.5, 0, 0, 0, 0, 0).finished();
+  const Vector6 f0 = (Vector6() << 1.1, 0, 0, 0, 0, 0).finished();  // A v₀ + B f₀ ≠ 0
+  aqua::MiacOptions o;
+  o.lateral_force_to_yaw = false;  // the plant takes f as it is
+  o.gamma_A = Vector6::Constant(5.0);
+  o.gamma_B = Vector6::Constant(5.0);
+  aqua::MiacOptions about_trim = o;
+  about_trim.trim_velocity = v0;
+  about_trim.trim_force = f0;
+
+  const TrimmedPlantRun trim = run_on_trimmed_plant(about_trim, v0, f0);
+  const TrimmedPlantRun absolute = run_on_trimmed_plant(o, v0, f0);
+  std::printf(
+      "about the trim: |eps| <= %.2e, |A_hat - A| %.2e; absolute (thesis) form: |eps| <= "
+      "%.2e, |A_hat - A| %.2e\n",
+      trim.max_epsilon, trim.A_hat_drift, absolute.max_epsilon, absolute.A_hat_drift);
+  // (4.5) about the trim: f₀ − B̂⁻¹Â(v − v₀) + PID, with Â = A, B̂ = B at the first update.
+  EXPECT_LT(trim.first_force_error, 1e-12);
+  // The parallel model (3.15) in deviations is the plant: ε is only what the estimator's linear
+  // interpolation of v between updates leaves (measured 1.2e-4), and Â hardly moves (2.6e-6).
+  EXPECT_LT(trim.max_epsilon, 1e-3);
+  EXPECT_LT(trim.A_hat_drift, 1e-5);
+  // The absolute form sees the trim's A v₀ + B f₀ as a model error: ε grows 350 times larger
+  // and Â leaves A (measured 4.2e-2 and 3.9e-2).
+  EXPECT_GT(absolute.max_epsilon, 1e-2);
+  EXPECT_GT(absolute.A_hat_drift, 1e-2);
+  // The loop M δv' = −(M B̂⁻¹Â − M A + K_d) δv ≈ −K_d δv decays in both forms.
+  EXPECT_LT(trim.final_deviation, 0.5 * Vector6(0.1, -0.05, 0.02, 0.1, -0.1, 0.05).norm());
+}
+
 std::string input_error(const std::function<void()>& make) {
   try {
     make();
@@ -399,6 +467,33 @@ TEST(MiacController, IdealForceSurgeStepSettles) {
   ASSERT_TRUE(f.settling.has_value());
   EXPECT_LT(*f.settling, 25.0);
   EXPECT_NEAR(f.final_speed, 0.5, 0.004);
+}
+
+// The paddle-loop MIAC (miac_paddle_loop_options: about the trim, the surge row, Γ/100) through
+// the paddles: the surge step settles with the heading held, and the estimate of the surge
+// damping stays at the linear model's (about the trim there is no bias to identify; the
+// absolute form's Â₁₁ drifts to −0.384 in the same run, docs/controllers-miac.md).
+TEST(MiacPaddleLoop, SurgeStepSettlesWithTheHeadingHeldAndAnUnbiasedEstimate) {
+  const aqua::VehicleParameters p;
+  const aqua::PaddleForceMap map(p);
+  const aqua::VehicleLinearization& lin = linearization();
+  const aqua::MiacController miac(p, lin.model, aqua::miac_paddle_loop_options(lin.swim));
+  aqua::ClosedLoopOptions o;
+  o.simulation.output_interval = 0.01;
+  const aqua::ClosedLoopResult r =
+      aqua::run_closed_loop(p, map, miac, surge_step(0.3, 0.5, 30.0), o);
+  const SurgeFigures f = surge_figures(r, 0.5, 0.2);
+  const double A11 = r.updates.back().diagnostics[0], A11_model = miac.initial_model().A_hat(0, 0);
+  std::printf(
+      "paddle-loop miac: %s; settles %.2f s, final u %.4f m/s, max |psi| %.2e rad, "
+      "A_hat_11 %.5f (model %.5f)\n",
+      r.brief_report().c_str(), f.settling.value_or(-1.0), f.final_speed, f.max_yaw, A11,
+      A11_model);
+  ASSERT_TRUE(f.settling.has_value());
+  EXPECT_LT(*f.settling, 20.0);
+  EXPECT_NEAR(f.final_speed, 0.5, 0.01);
+  EXPECT_LT(f.max_yaw, 0.1);
+  EXPECT_NEAR(A11, A11_model, 0.01 * std::abs(A11_model));
 }
 
 }  // namespace

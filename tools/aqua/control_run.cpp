@@ -30,6 +30,12 @@ void add_control_run_options(CLI::App& command, ControlRunArguments& a) {
                   "(Table 4-2 as printed; unstable through our paddles) or experiment (Table "
                   "4-5: attitude only, no integral)")
       ->check(CLI::IsMember({"model", "simulation", "experiment"}));
+  command
+      .add_option("--miac-law", a.miac_law,
+                  "paddles (default: (4.5)'s model term on the surge row only, adaptive gains "
+                  "0.01 x the tuned ones) or thesis ((4.5) on all six rows, tuned gains; "
+                  "unstable through our paddles)")
+      ->check(CLI::IsMember({"paddles", "thesis"}));
 }
 
 void check_control_run_arguments(const ControlRunArguments& a) {
@@ -51,6 +57,7 @@ ControllerSettings controller_settings(const ControlRunArguments& a) {
   s.gains = a.pid_gains == "experiment"   ? thesis_experiment_gains()
             : a.pid_gains == "simulation" ? thesis_simulation_gains()
                                           : aqua_model_gains();
+  s.miac_law = a.miac_law;
   s.linear.model = a.model;
   return s;
 }

@@ -28,9 +28,11 @@ std::unique_ptr<Controller> make_controller(const std::string& name,
     return std::make_unique<ModelBasedController>(parameters, settings.gains,
                                                   ModelBasedForm::nonlinear);
   if (name == "miac") {
-    MiacOptions options;
+    const VehicleLinearization& lin = settings.linearization();
+    MiacOptions options =
+        settings.miac_law == "thesis" ? MiacOptions{} : miac_paddle_loop_options(lin.swim);
     options.pid = settings.gains;
-    return std::make_unique<MiacController>(parameters, settings.linearization().model, options);
+    return std::make_unique<MiacController>(parameters, lin.model, options);
   }
   if (name == "floquet")
     // The targets for the loop through the paddles (−1 on X, −0.5 on Z, φ, θ, ψ, no F_y): the

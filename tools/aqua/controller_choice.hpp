@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aqua/controllers/controller.hpp"
+#include "aqua/controllers/miac.hpp"
 #include "aqua/controllers/pid.hpp"
 #include "aqua/params.hpp"
 #include "vehicle_linear_model.hpp"
@@ -21,6 +22,9 @@ namespace aqua::cli {
 struct ControllerSettings {
   PidGains gains =
       aqua_model_gains();  // Table 4-2 retuned (--pid-gains model|simulation|experiment)
+  // The MIAC's law (--miac-law): "paddles" (miac_paddle_loop_options about the linearization's
+  // trim) or "thesis" ((4.5) as printed, MiacOptions{}); its PID part is `gains`.
+  std::string miac_law = "paddles";
   LinearModelArguments linear = [] {
     LinearModelArguments a;
     a.speed = 0.5;

@@ -115,6 +115,16 @@ Vector6 miac_default_adaptive_gains() {
   return (Vector6() << 5.71784, 1.07881, 41.9471, 321.454, 41.4771, 1.07715).finished();
 }
 
+MiacOptions miac_paddle_loop_options(const StraightSwim& trim) {
+  MiacOptions options;
+  options.trim_velocity = trim.mean_velocity;
+  options.trim_force << trim.surge_force, 0.0, 0.0, 0.0, 0.0, 0.0;
+  options.cancelled_rows << 1.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  options.gamma_A = 0.01 * miac_default_adaptive_gains();
+  options.gamma_B = 0.01 * miac_default_adaptive_gains();
+  return options;
+}
+
 bool MiacOptions::is_valid(std::string* why) const {
   floquet::OptionsCheck check(why);
   check.nested(pid, "pid");
@@ -123,6 +133,8 @@ bool MiacOptions::is_valid(std::string* why) const {
   for (int i = 0; i < 6; ++i)
     check.require(cancelled_rows[i] == 0.0 || cancelled_rows[i] == 1.0,
                   "cancelled_rows[" + std::to_string(i) + "]", "must be 0 or 1");
+  check.require(trim_velocity.allFinite(), "trim_velocity", "must be finite");
+  check.require(trim_force.allFinite(), "trim_force", "must be finite");
   check.require(std::isfinite(yaw_stabilizer) && yaw_stabilizer <= 0.0, "yaw_stabilizer",
                 "must be a finite number <= 0 (a stabilizing yaw-rate gain)");
   check.require(substeps >= 1 && substeps <= 100000, "substeps", "must be in [1, 100000]");
@@ -181,9 +193,11 @@ ControllerState MiacController::initial_state(const ControllerInput& first) cons
   s.values.setZero(state_size);
   pid_.initialize(first, s.values, pid_offset);
   MiacEstimate e = initial_;
-  e.x_hat = first.nu;  // ε = 0 at the start
+  const Vector6 dv = first.nu - options_.trim_velocity;
+  e.x_hat = dv;  // ε = 0 at the start
   pack(e, s.values);
-  s.values.segment<6>(v_prev_offset) = first.nu;
+  s.values.segment<6>(v_prev_offset) = dv;
+  s.values.segment<6>(u_prev_offset) = -options_.trim_force;  // no force before the first update
   return s;
 }
 
@@ -191,21 +205,25 @@ Vector6 MiacController::update(const ControllerInput& input, double dt,
                                ControllerState& state) const {
   Eigen::VectorXd& s = state.values;
   MiacEstimate e = unpack(s);
-  advance_estimate(e, s.segment<6>(v_prev_offset), input.nu, s.segment<6>(u_prev_offset), dt,
+  // The parallel model, the estimates and the cancellation all work in the deviations from the
+  // trim (v₀, f₀) of the linearization (both zero: the thesis's absolute form).
+  const Vector6 dv = input.nu - options_.trim_velocity;
+  advance_estimate(e, s.segment<6>(v_prev_offset), dv, s.segment<6>(u_prev_offset), dt,
                    options_.gamma_A, options_.gamma_B, options_.substeps);
   const Eigen::PartialPivLU<Matrix6> lu(e.B_hat);
   if (!(lu.rcond() > 1e-12))
     throw floquet::NumericalError("miac controller: the estimate B_hat became singular at t = " +
                                   std::to_string(input.t) + " s");
   // (4.5): the identified model's cancellation plus the PID terms of (3.5).
-  const Vector6 model_term = -lu.solve(e.A_hat * input.nu);
+  const Vector6 model_term = options_.trim_force - lu.solve(e.A_hat * dv);
   const Vector6 u =
       model_term.cwiseProduct(options_.cancelled_rows) + pid_.force(input, dt, s, pid_offset);
   Vector6 f = u;
   f[5] += options_.yaw_stabilizer * input.nu[5];  // the stabilizer of (4.2) on the vehicle
   pack(e, s);
-  s.segment<6>(v_prev_offset) = input.nu;
-  s.segment<6>(u_prev_offset) = options_.lateral_force_to_yaw ? realised(u) : u;
+  s.segment<6>(v_prev_offset) = dv;
+  s.segment<6>(u_prev_offset) =
+      (options_.lateral_force_to_yaw ? realised(u) : u) - options_.trim_force;
   if (!f.allFinite() || !s.allFinite())
     throw floquet::NumericalError(
         "miac controller: the force is not finite at t = " + std::to_string(input.t) + " s");

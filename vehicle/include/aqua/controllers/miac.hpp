@@ -26,6 +26,7 @@
 
 #include "aqua/controllers/pid.hpp"
 #include "aqua/params.hpp"
+#include "aqua/straight_swim.hpp"
 #include "floquet/model_file.hpp"
 #include "floquet/status.hpp"
 
@@ -51,10 +52,24 @@ struct MiacOptions {
   // is the thesis's law; through the paddles it cancels the fins' heave, roll and pitch damping,
   // which the paddles cannot give back fast enough, and the vehicle tumbles (docs).
   Vector6 cancelled_rows = Vector6::Ones();
+  // The trim (v₀, f₀) the linear model was made about: the parallel model (3.15), the laws
+  // (3.25) and the cancellation of (4.5) use v − v₀ and u − f₀, and the cancellation adds f₀:
+  // u = f₀ − B̂⁻¹ Â (v − v₀) + PID. Zero (the default) is the thesis's absolute form, which on a
+  // model linearized about a moving trim cancels B̂⁻¹Â v₀ ≠ f₀ (docs/controllers-miac.md).
+  Vector6 trim_velocity = Vector6::Zero();
+  Vector6 trim_force = Vector6::Zero();
   // Least number of RK4 substeps per update; more are taken when Γ x̂² or Γ u² demands it.
   int substeps = 10;
   bool is_valid(std::string* why) const;  // false with "gamma_A[3]: reason" in *why
 };
+
+// The MIAC for the loop through the paddles (docs/controllers-miac.md, "The paddle loop"): the
+// thesis's (4.5) with its model-based term applied on the surge row only and Γ₁ = Γ₂ = 0.01 ×
+// the tuned defaults. (4.5) on all six rows cancels the fins' heave, roll and pitch damping and
+// the vehicle tumbles; with the surge row only and the tuned Γ the surge loop chatters. The
+// identification (3.15, 3.25) still runs on all six rows, so Table 4-4's Â₄₄ and Â₅₅ are
+// estimated as in the thesis.
+MiacOptions miac_paddle_loop_options(const StraightSwim& trim);
 
 // The identified model and the parallel model's state.
 struct MiacEstimate {

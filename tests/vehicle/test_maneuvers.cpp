@@ -130,6 +130,7 @@ TEST(Maneuvers, ShapesFollowTheirDefinitions) {
   EXPECT_NEAR(current.current.direction, std::atan(1.0), 1e-15);
   EXPECT_EQ(current.current.start, 5.0);
   EXPECT_EQ(current.current.end, 10.0);
+  EXPECT_EQ(current.duration, 30.0);
   EXPECT_DOUBLE_EQ(current.initial.nu[0], 0.455);
 }
 

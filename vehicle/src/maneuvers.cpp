@@ -205,12 +205,14 @@ Maneuver pitch_sine() {
                        24.0, 0.5, {constant(0.5), 1, sine(0.3, 8.0)});
 }
 
-// §4.3.4: keep u = 0.455 m/s through a 0.2 m/s current towards 45° from 5 to 10 s.
+// §4.3.4: keep u = 0.455 m/s through a 0.2 m/s current towards 45° from 5 to 10 s. 30 s, so that
+// a recovery after the current can be measured (the Floquet loop is back in the band 12.2 s
+// after it ends; a 20 s run ended before any controller was).
 Maneuver surge_current() {
   Maneuver m = swim_maneuver("surge-current",
                              "hold 0.455 m/s through a 0.2 m/s current towards 45 deg, 5-10 s "
                              "(thesis §4.3.4, Fig. 4-18)",
-                             20.0, 0.455, {constant(0.455)});
+                             30.0, 0.455, {constant(0.455)});
   m.step_from = m.step_to = 0.455;
   m.current.speed = 0.2;
   m.current.direction = floquet::pi / 4.0;

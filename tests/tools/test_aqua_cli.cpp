@@ -63,11 +63,54 @@ TEST(AquaCli, ThrustAndReverseJson) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NEAR(json_number(r.out, "allocation_residual"), 0.0, 1e-12);
   EXPECT_NE(r.out.find("\"status\": \"optimal\""), std::string::npos);
-  EXPECT_NE(r.out.find("\"thrust_model\": \"forward-model-map\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"thrust_model\": \"force-map\""), std::string::npos);
+  const CliRun thrust_map = aqua_cli({"reverse", "--force", "2,0,0,0,0,0", "--speed", "0.3",
+                                      "--reverse-model", "thrust-map", "--json"});
+  ASSERT_EQ(thrust_map.exit_code, 0) << thrust_map.err;
+  EXPECT_NE(thrust_map.out.find("\"thrust_model\": \"forward-model-map\""), std::string::npos);
   const CliRun law =
       aqua_cli({"reverse", "--force", "2,0,0,0,0,0", "--speed", "0.3", "--thesis-law", "--json"});
   ASSERT_EQ(law.exit_code, 0) << law.err;
   EXPECT_NE(law.out.find("\"thrust_model\": \"thesis-law-2.29\""), std::string::npos);
+}
+
+// A roll-moment command through the paddles at 0.455 m/s: on the force map (the default) the
+// vehicle rolls at about M_x / (−I_xx A₄₄) = 0.1 / (0.111 × 31.1) = 0.029 rad/s, what the fins'
+// damping allows (measured 0.040 over 2–4 s: the hull's roll changes the paddles' incidence);
+// on the thrust map (2.27 on the thrust line) the paddles turn across the stream and the same
+// command realises about 30 times the moment (measured 1.06 rad/s).
+TEST(AquaCli, ForceCommandsGoThroughTheForceMapByDefault) {
+  const std::vector<std::string> roll = {
+      "simulate", "--force", "1.09,0,0,0.1,0,0", "--initial-speed", "0.455", "--duration",
+      "4",        "--json"};
+  const CliRun force_map = aqua_cli(roll);
+  ASSERT_EQ(force_map.exit_code, 0) << force_map.err;
+  std::vector<std::string> on_thrust_map = roll;
+  on_thrust_map.insert(on_thrust_map.end(), {"--reverse-model", "thrust-map"});
+  const CliRun thrust_map = aqua_cli(on_thrust_map);
+  ASSERT_EQ(thrust_map.exit_code, 0) << thrust_map.err;
+  const auto roll_rate = [](const std::string& out) {
+    const std::size_t at = out.find("\"mean_velocity\": [");
+    std::istringstream in(out.substr(out.find('[', at) + 1));
+    double value = 0.0;
+    char comma = 0;
+    for (int i = 0; i < 4; ++i)
+      in >> value >> comma;  // u, v, w, then p
+    return value;
+  };
+  const double p_force_map = roll_rate(force_map.out), p_thrust_map = roll_rate(thrust_map.out);
+  std::printf("roll rate under M_x = 0.1 N m: force map %.4f rad/s, thrust map %.4f rad/s\n",
+              p_force_map, p_thrust_map);
+  EXPECT_GT(p_force_map, 0.029 / 2);
+  EXPECT_LT(p_force_map, 0.029 * 2);
+  EXPECT_GT(p_thrust_map, 10 * 0.029);
+  const CliRun both = aqua_cli({"simulate", "--force", "1,0,0,0,0,0", "--thesis-law",
+                                "--reverse-model", "thrust-map", "--duration", "1"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("give at most one"), std::string::npos) << both.err;
+  const CliRun unknown = aqua_cli({"reverse", "--force", "1,0,0,0,0,0", "--reverse-model", "law"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("--reverse-model"), std::string::npos) << unknown.err;
 }
 
 // Ideal-force mode: the force reaches the body unchanged; 1.5 N against X_u² = −4.2 N s²/m² tends

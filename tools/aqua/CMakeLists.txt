@@ -1,4 +1,4 @@
-add_executable(aqua main.cpp common.cpp simulate_command.cpp trajectory_sidecar.cpp thrust_command.cpp reverse_command.cpp
+add_executable(aqua main.cpp common.cpp simulate_command.cpp trajectory_sidecar.cpp thrust_command.cpp reverse_command.cpp reverse_choice.cpp
   validate_command.cpp
   linearize_command.cpp gains_command.cpp linear_report.cpp vehicle_linear_model.cpp
   control_command.cpp compare_command.cpp control_run.cpp controller_choice.cpp)

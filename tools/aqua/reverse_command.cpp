@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "floquet/errors.hpp"
 #include "json_writer.hpp"
+#include "reverse_choice.hpp"
 
 namespace aqua::cli {
 namespace {
@@ -17,7 +18,9 @@ struct ReverseArguments {
   double speed = 0.0;
   bool json = false;
   bool allow_fallback = false;
-  bool thesis_law = false;
+  bool thesis_law = false;                  // --reverse-model thesis-law
+  std::string reverse_model = "force-map";  // reverse_choice.hpp
+  bool reverse_given = false;
 };
 
 int run(const ReverseArguments& a) {
@@ -28,28 +31,28 @@ int run(const ReverseArguments& a) {
   if (!std::isfinite(a.speed) || std::abs(a.speed) > 5.0)
     throw InputError("", "--speed", "must be finite and within +-5 m/s");
   const Vector6 force = Eigen::Map<const Vector6>(f.data());
-  ReverseSolution r;
-  if (a.thesis_law) {
-    r = reverse_model(parameters, force, a.speed);
-  } else {
-    ThrustMapOptions map_options;
-    map_options.paddle.motor = motor_model(a.model);
-    r = reverse_model(parameters, ThrustMap(parameters, map_options), force, a.speed);
-  }
-  const char* range_note = a.thesis_law ? " (outside the 0.75-2.35 kg/s fit range)"
-                                        : " (axial speed outside the thrust map)";
+  if (a.thesis_law && a.reverse_given)
+    throw InputError("", "--thesis-law/--reverse-model", "give at most one");
+  const ReverseModelChoice reverse(parameters, a.thesis_law ? "thesis-law" : a.reverse_model,
+                                   motor_model(a.model));
+  const ReverseSolution r = reverse.solve(force, a.speed);
+  const bool on_law = reverse.json_name() == "thesis-law-2.29";
+  const char* range_note =
+      on_law ? " (outside the 0.75-2.35 kg/s fit range)" : " (axial speed outside the thrust map)";
+  const char* fallback_note = reverse.json_name() == "force-map"
+                                  ? " (--allow-fallback reports the closest force it can give)"
+                                  : " (--allow-fallback returns A0, P0 as the thesis does)";
   if (!r.converged() && !a.allow_fallback)
     for (int i = 0; i < paddle_count; ++i)
-      if (r.paddles[i].status == PaddleMotionStatus::fallback)
+      if (r.paddles[i].status == PaddleMotionStatus::fallback || !r.paddles[i].reason.empty())
         throw InputError("", "--force",
                          std::string("the paddles cannot produce this force: paddle ") +
-                             paddle_names[i] + ": " + r.paddles[i].reason +
-                             " (--allow-fallback returns A0, P0 as the thesis does)");
+                             paddle_names[i] + ": " + r.paddles[i].reason + fallback_note);
   if (a.json) {
     floquet::cli::JsonWriter w;
     w.begin_object();
     w.key("speed").value(a.speed);
-    w.key("thrust_model").value(a.thesis_law ? "thesis-law-2.29" : "forward-model-map");
+    w.key("thrust_model").value(reverse.json_name());
     w.key("command").inline_array(r.allocation.command.data(), 6);
     w.key("achieved").inline_array(r.allocation.achieved.data(), 6);
     w.key("allocation_residual").value(r.allocation.residual);
@@ -111,10 +114,17 @@ Action add_reverse_command(CLI::App& app) {
   command->add_flag("--json", a.json, "machine-readable output");
   command->add_flag("--allow-fallback", a.allow_fallback,
                     "report (A0, P0) for paddles with no solution instead of failing");
+  command
+      ->add_option("--reverse-model", a.reverse_model,
+                   std::string("the reverse model, ") + reverse_model_help +
+                       " (the maps are computed at start, ~3 s and ~1 s)")
+      ->check(CLI::IsMember({"force-map", "thrust-map", "thesis-law"}));
   command->add_flag("--thesis-law", a.thesis_law,
-                    "solve on the thesis's thrust law (2.29) instead of the forward model's own "
-                    "mean thrust (a map computed at start, ~1 s)");
-  return [arguments] { return run(*arguments); };
+                    "--reverse-model thesis-law (the thesis's thrust law 2.29)");
+  return [arguments, command] {
+    arguments->reverse_given = command->count("--reverse-model") > 0;
+    return run(*arguments);
+  };
 }
 
 }  // namespace aqua::cli

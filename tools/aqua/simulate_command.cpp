@@ -16,6 +16,7 @@
 #include "json_writer.hpp"
 #include "output_files.hpp"
 #include "progress_bar.hpp"
+#include "reverse_choice.hpp"
 #include "trajectory_sidecar.hpp"
 
 namespace aqua::cli {
@@ -28,7 +29,8 @@ struct SimulateArguments {
   std::vector<std::string> offsets_deg;
   std::vector<std::string> force;
   bool ideal_force = false;  // --force applied directly to the body (no paddles)
-  bool thesis_law = false;   // --force through the thesis's law (2.29) instead of the forward map
+  bool thesis_law = false;   // --force through the thesis's law (2.29): --reverse-model thesis-law
+  std::string reverse_model = "force-map";  // reverse_choice.hpp
   double update_interval = 0.0;
   double duration = 30.0;
   double output_interval = 0.01;
@@ -117,29 +119,21 @@ SimulationResult simulate_force_command(const SimulateArguments& a,
     throw InputError("", "--force", "expected six values Fx,Fy,Fz,Mx,My,Mz (N, N m)");
   const Vector6 force = Eigen::Map<const Vector6>(f.data());
   if (a.ideal_force) return simulate_ideal_force(force, parameters, initial, options, description);
-  std::optional<ThrustMap> map;
-  if (!a.thesis_law) {
-    ThrustMapOptions map_options;
-    map_options.paddle.motor = options.motor;
-    map.emplace(parameters, map_options);
-  }
-  const auto solve = [&](double speed) {
-    return map ? reverse_model(parameters, *map, force, speed)
-               : reverse_model(parameters, force, speed);
-  };
+  const ReverseModelChoice reverse(parameters, a.thesis_law ? "thesis-law" : a.reverse_model,
+                                   options.motor);
+  const auto solve = [&](double speed) { return reverse.solve(force, speed); };
   const ReverseSolution at_start = solve(a.initial_speed);
   if (!at_start.converged())
     for (const PaddleMotion& m : at_start.paddles)
-      if (m.status == PaddleMotionStatus::fallback)
+      if (m.status == PaddleMotionStatus::fallback || !m.reason.empty())
         throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);
   CommandSchedule schedule;
   schedule.interval = a.update_interval > 0.0 ? a.update_interval : parameters.gait.P0;
   schedule.update = [&](double, const VehicleState& x) {
     return solve(surge_speed(x)).gait(parameters);
   };
-  description = std::string("force command through the reverse model (") +
-                (map ? "forward-model thrust map" : "thesis law 2.29") + "), updated every " +
-                floquet::format_number(schedule.interval, 6) + " s";
+  description = "force command through the reverse model (" + reverse.description() +
+                "), updated every " + floquet::format_number(schedule.interval, 6) + " s";
   return simulate(parameters, schedule, initial, options);
 }
 
@@ -207,8 +201,10 @@ int run(const SimulateArguments& a, const CLI::App& command) {
                      "give either --amplitude-deg and --period, or --force");
   if ((a.ideal_force || a.thesis_law) && !force_mode)
     throw InputError("", a.ideal_force ? "--ideal-force" : "--thesis-law", "needs --force");
-  if (a.ideal_force && a.thesis_law)
-    throw InputError("", "--ideal-force/--thesis-law", "give at most one");
+  const bool reverse_given = command.count("--reverse-model") > 0;
+  if (reverse_given && !force_mode) throw InputError("", "--reverse-model", "needs --force");
+  if (a.ideal_force + a.thesis_law + reverse_given > 1)
+    throw InputError("", "--ideal-force/--thesis-law/--reverse-model", "give at most one");
   SimulationOptions options = simulation_options(a);
   // Past 2 s of computing, the simulated time on a terminal (a pipe or file stays clean).
   floquet::cli::ProgressBar progress("aqua simulate", "s simulated", 2.0, true);
@@ -270,9 +266,13 @@ Action add_simulate_command(CLI::App& app) {
   command->add_flag("--ideal-force", a.ideal_force,
                     "with --force: apply the force directly to the body (no paddles; for "
                     "controller debugging)");
+  command
+      ->add_option("--reverse-model", a.reverse_model,
+                   std::string("with --force: the reverse model, ") + reverse_model_help)
+      ->check(CLI::IsMember({"force-map", "thrust-map", "thesis-law"}));
   command->add_flag("--thesis-law", a.thesis_law,
-                    "with --force: the reverse model on the thesis's thrust law (2.29) instead of "
-                    "the forward model's own mean thrust (realises a different force)");
+                    "with --force: --reverse-model thesis-law (the thesis's thrust law 2.29; "
+                    "realises a different force)");
   command->add_option("--update-interval", a.update_interval,
                       "reverse-model update interval for --force (s; default P0)");
   command->add_option("--duration", a.duration, "simulated time (s)")->capture_default_str();

@@ -55,6 +55,7 @@ gait:              # gamma = A/2 sin(2 pi t/P + delta) + lambda, eq. (1.1)
   P0: 0.5          # source: thesis 2.5.3 (s)
   weights: {amplitude: 1.0, period: 1.0}   # source: not stated in the thesis; equal weights of (2.30)
   k_yaw_from_Fy: 1.0   # source: thesis (2.26) (m)
+  min_thrust_share: 0.25   # source: not in the thesis; the allocation keeps each paddle's forward force >= this share of F_x/6 by limiting the yaw moment (0: the thesis's minimum-norm 2.25 alone; docs/aqua-model.md 4.4)
 limits:
   amplitude_max: 2.0943951023931953   # source: thesis Fig. 1-6 shows 120 deg (rad)
   period_min: 0.2  # source: thesis 1.1.4 ("usually between 0.2 and 0.6 s")

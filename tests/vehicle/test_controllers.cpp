@@ -8,6 +8,8 @@
 #include "aqua/closed_loop.hpp"
 #include "aqua/controllers/model_based.hpp"
 #include "aqua/controllers/pid.hpp"
+#include "aqua/maneuvers.hpp"
+#include "aqua/tracking_metrics.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
 #include "vehicle_maneuvers.hpp"
@@ -192,6 +194,33 @@ TEST(ClosedLoop, SurgeStepThroughThePaddlesSettlesWithTheHeadingHeld) {
 }  // namespace
 
 namespace {
+
+// The sideways current of §4.3.4 under the PID through the paddles. Holding the track asks for a
+// yaw moment; the thesis's minimum-norm allocation makes it by lowering one side's thrust until
+// a paddle turns backwards, and the flipping paddles roll the vehicle over (heading lost). With
+// the thrust floor (gait.min_thrust_share, default 0.25) the yaw moment is limited instead: the
+// heading stays within 1 rad and the speed comes back into its band after the current.
+TEST(ClosedLoop, SidewaysCurrentUnderPidKeepsTheHeadingWhenThePaddlesKeepThrustingForward) {
+  for (const double share : {0.25, 0.0}) {
+    aqua::VehicleParameters p;
+    p.gait.min_thrust_share = share;
+    const aqua::PaddleForceMap map(p);
+    const aqua::PidController pid(aqua::aqua_model_gains());
+    const aqua::Maneuver m = aqua::make_maneuver("surge-current", p);
+    const aqua::ClosedLoopResult r = aqua::run_closed_loop(p, map, pid, m, {});
+    const aqua::TrackingMetrics t = aqua::tracking_metrics(r, m);
+    std::printf(
+        "share %.2f: peak deviation %.4f m/s, recovery %.2f s, max heading error %.3f rad\n", share,
+        t.peak_deviation.value_or(-1.0), t.recovery_time.value_or(-1.0), t.max_heading_error);
+    if (share > 0.0) {
+      EXPECT_LT(t.max_heading_error, 1.0);
+      EXPECT_LT(t.peak_deviation.value_or(1.0), 0.15);
+      EXPECT_TRUE(t.recovery_time.has_value());
+    } else {
+      EXPECT_GT(t.max_heading_error, 2.0);  // the vehicle turned round
+    }
+  }
+}
 
 // The reason for aqua_model_gains(): from a perturbed start (φ, θ, ψ, Y, Z = 0.05) the surge step
 // under Table 4-2's gains loses its attitude through the paddles, under the retuned gains it

@@ -48,6 +48,7 @@ TEST(AquaParameters, ExampleFileEqualsCompiledDefaults) {
   EXPECT_EQ(f.gait.weight_amplitude, d.gait.weight_amplitude);
   EXPECT_EQ(f.gait.weight_period, d.gait.weight_period);
   EXPECT_EQ(f.gait.k_yaw_from_Fy, d.gait.k_yaw_from_Fy);
+  EXPECT_EQ(f.gait.min_thrust_share, d.gait.min_thrust_share);
   EXPECT_EQ(f.limits.amplitude_max, d.limits.amplitude_max);
   EXPECT_EQ(f.limits.period_min, d.limits.period_min);
   EXPECT_EQ(f.limits.period_max, d.limits.period_max);

@@ -13,7 +13,8 @@ namespace {
 using std::numbers::pi;
 
 TEST(AquaReverse, AllocationReproducesFeasibleForcesWithMinimumNorm) {
-  const aqua::VehicleParameters p;
+  aqua::VehicleParameters p;
+  p.gait.min_thrust_share = 0.0;  // the thesis's minimum-norm allocation (2.25) alone
   const Eigen::Matrix<double, 6, 12> A = aqua::allocation_matrix(p);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-3.0, 3.0);
@@ -29,6 +30,52 @@ TEST(AquaReverse, AllocationReproducesFeasibleForcesWithMinimumNorm) {
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
     const Eigen::MatrixXd null = svd.matrixV().rightCols(12 - 5);
     EXPECT_LT((null.transpose() * a.paddle_forces).norm(), 1e-12);
+  }
+}
+
+// At cruise thrust (1.09 N, 0.18 N a paddle) the minimum-norm allocation of a yaw moment of
+// −0.3 N m asks the left middle paddle for 0.18 − 0.24 · 0.3 / Σy² = −0.10 N (backwards); with the
+// floor the yaw part is scaled so that the lowest paddle sits exactly on 0.25 · 1.09 / 6, and
+// every other component is kept.
+TEST(AquaReverse, AllocationLimitsTheYawMomentToKeepEveryPaddleThrustingForward) {
+  aqua::VehicleParameters p;
+  const Eigen::Matrix<double, 6, 12> A = aqua::allocation_matrix(p);
+  aqua::Vector6 f;
+  f << 1.09, 0.0, 0.2, 0.05, -0.08, -0.3;
+  const aqua::ForceAllocation limited = aqua::allocate_forces(p, f);
+  p.gait.min_thrust_share = 0.0;
+  const aqua::ForceAllocation thesis = aqua::allocate_forces(p, f);
+  const double floor = 0.25 * 1.09 / 6.0;
+  EXPECT_LT(thesis.paddle_forces.head<6>().minCoeff(), 0.0);  // a paddle turned backwards
+  EXPECT_EQ(thesis.yaw_scale, 1.0);
+  EXPECT_NEAR(limited.paddle_forces.head<6>().minCoeff(), floor, 1e-12);
+  EXPECT_GT(limited.yaw_scale, 0.3);
+  EXPECT_LT(limited.yaw_scale, 1.0);
+  const aqua::Vector6 achieved = A * limited.paddle_forces;
+  EXPECT_NEAR(achieved[5], limited.yaw_scale * f[5], 1e-12);
+  for (int k : {0, 2, 3, 4})
+    EXPECT_NEAR(achieved[k], f[k], 1e-12) << k;
+  // The scaled yaw part is the thesis's: f_p = base + s (thesis − base), base = f_p at M_z = 0.
+  aqua::Vector6 no_yaw = f;
+  no_yaw[5] = 0.0;
+  const aqua::PaddleForces base = aqua::allocate_forces(p, no_yaw).paddle_forces;
+  EXPECT_LT(
+      (limited.paddle_forces - (base + limited.yaw_scale * (thesis.paddle_forces - base))).norm(),
+      1e-12);
+  // A yaw moment within reach, and a braking command (F_x < 0), are the thesis's allocation.
+  p.gait.min_thrust_share = 0.25;
+  for (double fx : {1.09, -0.5}) {
+    aqua::Vector6 g = f;
+    g[0] = fx;
+    g[5] = fx > 0.0 ? -0.05 : -0.3;
+    aqua::VehicleParameters q = p;
+    q.gait.min_thrust_share = 0.0;
+    EXPECT_EQ(aqua::allocate_forces(p, g).yaw_scale, 1.0) << fx;
+    EXPECT_LT(
+        (aqua::allocate_forces(p, g).paddle_forces - aqua::allocate_forces(q, g).paddle_forces)
+            .norm(),
+        1e-15)
+        << fx;
   }
 }
 

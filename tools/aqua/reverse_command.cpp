@@ -56,6 +56,7 @@ int run(const ReverseArguments& a) {
     w.key("command").inline_array(r.allocation.command.data(), 6);
     w.key("achieved").inline_array(r.allocation.achieved.data(), 6);
     w.key("allocation_residual").value(r.allocation.residual);
+    w.key("yaw_scale").value(r.allocation.yaw_scale);
     w.key("any_fallback").value(!r.converged());
     w.key("paddles").begin_array();
     for (int i = 0; i < paddle_count; ++i) {
@@ -85,6 +86,11 @@ int run(const ReverseArguments& a) {
       "command after (2.26): Fx %.4g  Fz %.4g N;  Mx %.4g  My %.4g  Mz %.4g N m "
       "(allocation residual %.1e)\n",
       c[0], c[2], c[3], c[4], c[5], r.allocation.residual);
+  if (r.allocation.yaw_scale < 1.0)
+    std::printf(
+        "yaw moment limited to %.4g N m (%.3g %%): every paddle keeps a forward force of at "
+        "least gait.min_thrust_share x Fx/6\n",
+        r.allocation.achieved[5], 100.0 * r.allocation.yaw_scale);
   std::printf("%-13s %9s %9s %9s %10s %12s %9s %10s  %s\n", "paddle", "fx (N)", "fz (N)", "T (N)",
               "offset deg", "amplitude deg", "period s", "flow kg/s", "status");
   for (int i = 0; i < paddle_count; ++i) {

@@ -28,6 +28,25 @@ Eigen::Matrix<double, 6, 12> allocation_matrix(const VehicleParameters& paramete
   return A;
 }
 
+namespace {
+
+// The largest s in [0, 1] with base_x + s yaw_x >= share F_x / 6 on every paddle (F_x > 0 and a
+// base that meets the floor; otherwise 1: nothing to keep).
+double yaw_scale_keeping_thrust(const PaddleForces& base, const PaddleForces& yaw_part,
+                                double surge_force, double share) {
+  const double floor = share * surge_force / paddle_count;
+  if (!(share > 0.0) || !(surge_force > 0.0)) return 1.0;
+  double scale = 1.0;
+  for (int i = 0; i < paddle_count; ++i) {
+    if (base[i] < floor) return 1.0;  // the command itself asks for less: not a yaw effect
+    const double end = base[i] + yaw_part[i];
+    if (end < floor) scale = std::min(scale, (base[i] - floor) / (base[i] - end));
+  }
+  return scale;
+}
+
+}  // namespace
+
 ForceAllocation allocate_forces(const VehicleParameters& parameters, const Vector6& force) {
   if (!force.allFinite()) throw floquet::InputError("", "force", "must be finite");
   ForceAllocation out;
@@ -35,9 +54,17 @@ ForceAllocation allocate_forces(const VehicleParameters& parameters, const Vecto
   out.command[1] = 0.0;
   out.command[5] = force[5] + parameters.gait.k_yaw_from_Fy * force[1];
   const Eigen::Matrix<double, 6, 12> A = allocation_matrix(parameters);
-  // Minimum-norm solution through the pseudo-inverse (A has rank 5: its F_y row is zero).
+  // Minimum-norm solution through the pseudo-inverse (A has rank 5: its F_y row is zero). It is
+  // linear in the command, so it is the solution without the yaw moment plus the yaw moment's
+  // own part, which is scaled down when it would take a paddle's forward force below its floor.
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-  out.paddle_forces = cod.solve(out.command);
+  Vector6 without_yaw = out.command;
+  without_yaw[5] = 0.0;
+  const PaddleForces base = cod.solve(without_yaw);
+  const PaddleForces yaw_part = cod.solve(Vector6::Unit(5) * out.command[5]);
+  out.yaw_scale =
+      yaw_scale_keeping_thrust(base, yaw_part, out.command[0], parameters.gait.min_thrust_share);
+  out.paddle_forces = base + out.yaw_scale * yaw_part;
   out.achieved = A * out.paddle_forces;
   out.residual = (out.achieved - out.command).norm() / std::max(1.0, out.command.norm());
   return out;

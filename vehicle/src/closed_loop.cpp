@@ -105,12 +105,19 @@ class ControlLoop {
 
   // A force beyond the paddles' reach is produced as closely as they can (the map's least
   // squares); such updates are counted and the first is kept for the warning.
+  // A yaw moment the allocation limited to keep the paddles' forward thrust is a shortfall too.
   void note_shortfall(const ReverseSolution& reverse, ControlUpdate& u) {
-    if (reverse.status == floquet::Status::converged) return;
+    const bool yaw_limited = reverse.allocation.yaw_scale < 1.0;
+    if (reverse.status == floquet::Status::converged && !yaw_limited) return;
     u.realised = false;
-    if (unrealised_++ == 0)
-      first_shortfall_ = "first at t = " + floquet::format_number(u.input.t, 4) + " s: " +
-                         (reverse.warnings.empty() ? std::string() : reverse.warnings.front());
+    if (unrealised_++ > 0) return;
+    first_shortfall_ = "first at t = " + floquet::format_number(u.input.t, 4) + " s: ";
+    if (!reverse.warnings.empty())
+      first_shortfall_ += reverse.warnings.front();
+    else
+      first_shortfall_ += "yaw moment limited to " +
+                          floquet::format_number(100.0 * reverse.allocation.yaw_scale, 3) +
+                          " % to keep every paddle's forward force";
   }
 
   void report_progress(double t) const {

@@ -98,7 +98,8 @@ void read_paddle(const ParameterReader& r, const YAML::Node& node, PaddleParamet
 }
 
 void read_gait(const ParameterReader& r, const YAML::Node& node, GaitParameters& g) {
-  r.require_keys(node, "gait", {"delta", "A0", "P0", "weights", "k_yaw_from_Fy"});
+  r.require_keys(node, "gait",
+                 {"delta", "A0", "P0", "weights", "k_yaw_from_Fy", "min_thrust_share"});
   if (const YAML::Node delta = node["delta"]) {
     r.require_keys(delta, "gait.delta", {"corners", "middle"});
     r.optional_number(delta, "gait.delta", "corners", g.delta_corners);
@@ -112,6 +113,7 @@ void read_gait(const ParameterReader& r, const YAML::Node& node, GaitParameters&
     r.optional_number(weights, "gait.weights", "period", g.weight_period);
   }
   r.optional_number(node, "gait", "k_yaw_from_Fy", g.k_yaw_from_Fy);
+  r.optional_number(node, "gait", "min_thrust_share", g.min_thrust_share);
 }
 
 // Errors found after reading point at the key's line when the file gave it.
@@ -238,6 +240,9 @@ void check(const VehicleParameters& p, const Validator& v) {
   positive(g.weight_period, "gait.weights.period", "1/s^2");
   v.require(std::isfinite(g.k_yaw_from_Fy) && g.k_yaw_from_Fy >= 0.0, "gait.k_yaw_from_Fy",
             "must be >= 0 (m), got " + show(g.k_yaw_from_Fy));
+  v.require(
+      std::isfinite(g.min_thrust_share) && g.min_thrust_share >= 0.0 && g.min_thrust_share < 1.0,
+      "gait.min_thrust_share", "must be in [0, 1), got " + show(g.min_thrust_share));
 }
 
 }  // namespace

@@ -29,10 +29,17 @@ struct ForceAllocation {
   PaddleForces paddle_forces = PaddleForces::Zero();  // minimum-norm f_p with A f_p = command
   Vector6 achieved = Vector6::Zero();                 // A f_p
   double residual = 0.0;  // ‖A f_p − command‖ / max(1, ‖command‖)
+  // The share of the yaw moment M_z + k F_y realised (1 unless the thrust floor limited it).
+  double yaw_scale = 1.0;
 };
 
-// Minimum-norm allocation (H = I in 2.25) after the lateral-force conversion (2.26). Throws
-// floquet::InputError for non-finite forces.
+// Minimum-norm allocation (H = I in 2.25) after the lateral-force conversion (2.26), with one
+// departure: when F_x > 0, the yaw moment's part of the solution is scaled down (yaw_scale < 1)
+// as far as needed to keep every paddle's forward force f_x at least
+// gait.min_thrust_share · F_x / 6. The thesis's allocation lowers the thrust of one side for a yaw
+// moment until, at cruise thrust, a paddle turns backwards (λ ≈ −90°), and the flipping paddles
+// roll the vehicle over (docs/aqua-model.md §4.4). F_x, F_z, M_x and M_y are kept exactly.
+// Throws floquet::InputError for non-finite forces.
 ForceAllocation allocate_forces(const VehicleParameters& parameters, const Vector6& force);
 
 enum class PaddleMotionStatus {

@@ -74,6 +74,11 @@ struct GaitParameters {
   double weight_amplitude = 1.0;      // W_A of (2.30) (1/rad²)
   double weight_period = 1.0;         // W_P of (2.30) (1/s²)
   double k_yaw_from_Fy = 1.0;         // k of (2.26) (m)
+  // The allocation keeps every paddle's forward force at least this share of its part of a
+  // positive F_x, F_x / 6, by limiting the yaw moment (not in the thesis: its minimum-norm
+  // allocation turns a paddle backwards for a yaw command at low thrust; allocation.hpp). 0:
+  // the thesis's minimum-norm allocation alone.
+  double min_thrust_share = 0.25;
 };
 
 // What the motors can do; commands and reverse-model solutions outside are rejected.

@@ -112,13 +112,18 @@ ImplicitSparseMonodromy::ImplicitSparseMonodromy(const SparsePeriodicMatrix& A, 
 void ImplicitSparseMonodromy::stage_matrix(int k, linalg::SparseColumnMatrix& M) const {
   // The last node is the step's end, where a piecewise-constant A jumps to its next piece: a
   // piece is constant over its steps, so there every node takes it from the step's middle.
+  // (A piecewise-constant matrix is therefore evaluated once per step, not once per node.)
+  const bool piecewise = A_->pieces() > 0;
   SparseRowMatrix at_node[3];
+  for (int j = 0; j < (piecewise ? 1 : 3); ++j)
+    at_node[j] = A_->at((k + (piecewise ? 0.5 : radau_c[j])) * h_);
+  const double* node_values[3];
   for (int j = 0; j < 3; ++j)
-    at_node[j] = A_->at((k + (A_->pieces() > 0 ? 0.5 : radau_c[j])) * h_);
+    node_values[j] = at_node[piecewise ? 0 : j].valuePtr();
   double* values = M.valuePtr();
   for (std::size_t p = 0; p < block_.size(); ++p) {
     const int i = block_[p] / 3, j = block_[p] % 3;
-    const double a = source_[p] >= 0 ? at_node[j].valuePtr()[source_[p]] : 0.0;
+    const double a = source_[p] >= 0 ? node_values[j][source_[p]] : 0.0;
     values[p] = (i == j && diagonal_[p] ? 1.0 : 0.0) - h_ * radau_a[i][j] * a;
   }
 }

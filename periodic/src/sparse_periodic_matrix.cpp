@@ -52,6 +52,17 @@ double one_norm(const SparseRowMatrix& m) {
   return sums.size() ? sums.maxCoeff() : 0.0;
 }
 
+// The one-norm of the matrix with these values on the pattern (the pattern's value order), read
+// from the values and the column indices without forming the matrix.
+double one_norm_on_pattern(const SparseRowMatrix& pattern, const Eigen::VectorXd& values) {
+  if (pattern.cols() == 0) return 0.0;
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(pattern.cols());
+  const auto* columns = pattern.innerIndexPtr();
+  for (Eigen::Index p = 0; p < values.size(); ++p)
+    sums[columns[p]] += std::abs(values[p]);
+  return sums.maxCoeff();
+}
+
 }  // namespace
 
 SparsePeriodicMatrix SparsePeriodicMatrix::harmonic(double period, const SparseRowMatrix& constant,
@@ -152,10 +163,8 @@ double SparsePeriodicMatrix::mean_trace() const {
 }
 
 double SparsePeriodicMatrix::norm_bound() const {
-  SparseRowMatrix term = pattern_;
   auto norm_of = [&](const Eigen::VectorXd& values) {
-    Eigen::Map<Eigen::VectorXd>(term.valuePtr(), term.nonZeros()) = values;
-    return one_norm(term);
+    return one_norm_on_pattern(pattern_, values);
   };
   if (!pieces_.empty()) {
     double largest = 0.0;

@@ -81,48 +81,6 @@ std::string leading_json(const SparseModel& model, const LeadingExponentResult& 
   return w.str() + "\n";
 }
 
-}  // namespace
-
-std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path) {
-  // The route is chosen from the size line of A's Matrix Market file alone; once chosen, the
-  // sparse reader's errors are the ones reported (a dense reader would only say the matrix is
-  // too large for it).
-  const std::optional<long> n = matrix_market_dimension(path);
-  if (!n || *n <= automatic_leading_dimension) return std::nullopt;
-  return load_sparse_model(path);
-}
-
-int run_leading_exponents(const SparseModel& model, const LeadingRequest& request) {
-  LeadingExponentOptions options;
-  options.count = request.count;
-  options.subspace = request.subspace;
-  options.initial_steps = request.initial_steps;
-  options.tolerance = request.tolerance;
-  options.steps = request.steps;
-  options.max_steps = request.max_steps;
-  options.route = request.route;
-  const auto start = std::chrono::steady_clock::now();
-  options.progress = [&](const LeadingExponentProgress& p) {
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (seconds < 1.0) return;
-    std::fprintf(stderr,
-                 "floquet: %d steps, %ld applications of the monodromy, %.1f s: error estimate "
-                 "%.1e (tolerance %.1e)\n",
-                 p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
-  };
-  const LeadingExponentResult result = leading_exponents(model.A, options);
-  if (request.json)
-    std::cout << leading_json(model, result, options.tolerance);
-  else
-    print_table(model, result, options.tolerance);
-  for (const std::string& warning : result.warnings)
-    std::cerr << "floquet: warning: " << warning << "\n";
-  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
-}
-
-namespace {
-
 void print_hill_table(const SparseModel& model, const HillResult& r, double tolerance) {
   print_model_line(model);
   std::printf(
@@ -165,6 +123,44 @@ std::string hill_json(const SparseModel& model, const HillResult& r, double tole
 }
 
 }  // namespace
+
+std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path) {
+  // The route is chosen from the size line of A's Matrix Market file alone; once chosen, the
+  // sparse reader's errors are the ones reported (a dense reader would only say the matrix is
+  // too large for it).
+  const std::optional<long> n = matrix_market_dimension(path);
+  if (!n || *n <= automatic_leading_dimension) return std::nullopt;
+  return load_sparse_model(path);
+}
+
+int run_leading_exponents(const SparseModel& model, const LeadingRequest& request) {
+  LeadingExponentOptions options;
+  options.count = request.count;
+  options.subspace = request.subspace;
+  options.initial_steps = request.initial_steps;
+  options.tolerance = request.tolerance;
+  options.steps = request.steps;
+  options.max_steps = request.max_steps;
+  options.route = request.route;
+  const auto start = std::chrono::steady_clock::now();
+  options.progress = [&](const LeadingExponentProgress& p) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (seconds < 1.0) return;
+    std::fprintf(stderr,
+                 "floquet: %d steps, %ld applications of the monodromy, %.1f s: error estimate "
+                 "%.1e (tolerance %.1e)\n",
+                 p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
+  };
+  const LeadingExponentResult result = leading_exponents(model.A, options);
+  if (request.json)
+    std::cout << leading_json(model, result, options.tolerance);
+  else
+    print_table(model, result, options.tolerance);
+  for (const std::string& warning : result.warnings)
+    std::cerr << "floquet: warning: " << warning << "\n";
+  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
+}
 
 int run_hill_exponents(const SparseModel& model, const HillRequest& request) {
   HillOptions options;

@@ -127,6 +127,7 @@ add_executable(test_vehicle
   vehicle/test_directional_stability.cpp
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
+  vehicle/test_uturn.cpp
   vehicle/test_periodic_vehicle.cpp
   vehicle/test_maneuvers.cpp
   vehicle/test_tracking_metrics.cpp

@@ -21,6 +21,7 @@ add_library(floquet_vehicle
   src/vehicle_linearization.cpp
   src/reference_table.cpp
   src/maneuvers.cpp
+  src/uturn.cpp
   src/reference_file.cpp
   src/tracking_metrics.cpp
   src/controllers/pid.cpp

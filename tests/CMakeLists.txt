@@ -171,6 +171,7 @@ target_compile_definitions(test_aqua_cli PRIVATE
 add_dependencies(test_aqua_cli aqua)
 floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
+floquet_mark_slow(cli AquaCli.MiacLawSelectsTheControlLaw AquaCli.ForceCommandsGoThroughTheForceMapByDefault)
 floquet_mark_slow(cli AquaCli.ThrustAndReverseJson AquaCli.BadInputExitsTwoWithOneLineAndNoOutputFile
   AquaCli.LinearizeThenGainsPlaceTheRequestedExponents
   AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex

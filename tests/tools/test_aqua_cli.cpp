@@ -113,6 +113,26 @@ TEST(AquaCli, ForceCommandsGoThroughTheForceMapByDefault) {
   EXPECT_NE(unknown.err.find("--reverse-model"), std::string::npos) << unknown.err;
 }
 
+// --miac-law picks the law: on the ideal-force body over 1 s the paddle loop (about the trim,
+// surge row) and the thesis's (4.5) (absolute, all six rows) command different forces; the
+// default is the paddle loop.
+TEST(AquaCli, MiacLawSelectsTheControlLaw) {
+  const std::vector<std::string> run = {"control",    "--controller",  "miac",
+                                        "--maneuver", "surge-step",    "--duration",
+                                        "1",          "--ideal-force", "--json"};
+  const auto max_force = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = run;
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = aqua_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json_number(r.out, "max_force");
+  };
+  const double by_default = max_force({}), paddles = max_force({"--miac-law", "paddles"}),
+               thesis = max_force({"--miac-law", "thesis"});
+  EXPECT_EQ(by_default, paddles);
+  EXPECT_GT(std::abs(thesis - paddles), 1e-3 * paddles) << thesis << " " << paddles;
+}
+
 // Ideal-force mode: the force reaches the body unchanged; 1.5 N against X_u² = −4.2 N s²/m² tends
 // to √(1.5/4.2) = 0.5976 m/s (u = U∞ tanh(t/τ), τ = 11.2 s: 0.5967 m/s averaged over 15–30 s).
 TEST(AquaCli, IdealForceAppliesTheForceDirectly) {

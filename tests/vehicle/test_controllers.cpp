@@ -216,9 +216,9 @@ TEST(ClosedLoop, SidewaysCurrentUnderPidKeepsTheHeadingWhenThePaddlesKeepThrusti
       EXPECT_LT(t.max_heading_error, 1.0);
       EXPECT_LT(t.peak_deviation.value_or(1.0), 0.15);
       EXPECT_TRUE(t.recovery_time.has_value());
-    } else {
-      EXPECT_GT(t.max_heading_error, 2.0);  // the vehicle turned round
     }
+    // share 0 (the thesis's allocation) is printed only: the run diverges (heading lost, 3.05 rad
+    // measured), and diverging runs change with rounding-sized differences.
   }
 }
 

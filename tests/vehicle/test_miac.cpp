@@ -298,7 +298,7 @@ TEST(MiacController, AboutTheTrimTheParallelModelIsThePlantAndTheCancellationAdd
   // and Â leaves A (measured 4.2e-2 and 3.9e-2).
   EXPECT_GT(absolute.max_epsilon, 1e-2);
   EXPECT_GT(absolute.A_hat_drift, 1e-2);
-  // The loop M δv' = −(M B̂⁻¹Â − M A + K_d) δv ≈ −K_d δv decays in both forms.
+  // About the trim the loop is M δv' = −K_d δv (the cancellation exact): it decays.
   EXPECT_LT(trim.final_deviation, 0.5 * Vector6(0.1, -0.05, 0.02, 0.1, -0.1, 0.05).norm());
 }
 

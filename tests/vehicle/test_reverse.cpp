@@ -33,7 +33,7 @@ TEST(AquaReverse, AllocationReproducesFeasibleForcesWithMinimumNorm) {
   }
 }
 
-// At cruise thrust (1.09 N, 0.18 N a paddle) the minimum-norm allocation of a yaw moment of
+// At 1.09 N of thrust (0.18 N a paddle) the minimum-norm allocation of a yaw moment of
 // −0.3 N m asks the left middle paddle for 0.18 − 0.24 · 0.3 / Σy² = −0.10 N (backwards); with the
 // floor the yaw part is scaled so that the lowest paddle sits exactly on 0.25 · 1.09 / 6, and
 // every other component is kept.
@@ -62,6 +62,22 @@ TEST(AquaReverse, AllocationLimitsTheYawMomentToKeepEveryPaddleThrustingForward)
   EXPECT_LT(
       (limited.paddle_forces - (base + limited.yaw_scale * (thesis.paddle_forces - base))).norm(),
       1e-12);
+  // Hips off the x–y plane: a pitch moment then moves f_x too, and a paddle the command without
+  // the yaw moment already puts below the floor is not lowered further by the yaw moment.
+  aqua::VehicleParameters off_plane;
+  off_plane.hips[0][2] = off_plane.hips[1][2] = 0.1;
+  off_plane.hips[4][2] = off_plane.hips[5][2] = -0.1;
+  aqua::Vector6 pitch_and_yaw;
+  pitch_and_yaw << 1.09, 0.0, 0.0, 0.0, 3.0, -0.3;
+  aqua::Vector6 pitch_only = pitch_and_yaw;
+  pitch_only[5] = 0.0;
+  const aqua::PaddleForces base_off = aqua::allocate_forces(off_plane, pitch_only).paddle_forces;
+  ASSERT_LT(base_off.head<6>().minCoeff(), floor);  // the case this checks
+  const aqua::ForceAllocation off = aqua::allocate_forces(off_plane, pitch_and_yaw);
+  EXPECT_LT(off.yaw_scale, 1.0);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_GE(off.paddle_forces[i], std::min(floor, base_off[i]) - 1e-12) << i;
+  EXPECT_NEAR((aqua::allocation_matrix(off_plane) * off.paddle_forces)[4], 3.0, 1e-12);
   // A yaw moment within reach, and a braking command (F_x < 0), are the thesis's allocation.
   p.gait.min_thrust_share = 0.25;
   for (double fx : {1.09, -0.5}) {

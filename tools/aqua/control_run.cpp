@@ -32,9 +32,10 @@ void add_control_run_options(CLI::App& command, ControlRunArguments& a) {
       ->check(CLI::IsMember({"model", "simulation", "experiment"}));
   command
       .add_option("--miac-law", a.miac_law,
-                  "paddles (default: (4.5)'s model term on the surge row only, adaptive gains "
-                  "0.01 x the tuned ones) or thesis ((4.5) on all six rows, tuned gains; "
-                  "unstable through our paddles)")
+                  "paddles (default: (4.5) about the linearization's trim, its model term on "
+                  "the surge row only, adaptive gains 0.01 x the tuned ones) or thesis ((4.5) "
+                  "as printed: absolute, all six rows, tuned gains; unstable through our "
+                  "paddles)")
       ->check(CLI::IsMember({"paddles", "thesis"}));
 }
 

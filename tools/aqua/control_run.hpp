@@ -29,7 +29,8 @@ struct ControlRunArguments {
   // model (Table 4-2 retuned for our vehicle model, aqua_model_gains) | simulation (Table 4-2) |
   // experiment (Table 4-5)
   std::string pid_gains = "model";
-  // paddles (miac_paddle_loop_options: the model term on the surge row, Γ × 0.01) | thesis
+  // paddles (miac_paddle_loop_options: about the trim, the model term on the surge row,
+  // Γ × 0.01) | thesis
   // ((4.5) on all six rows with the tuned Γ)
   std::string miac_law = "paddles";
 };

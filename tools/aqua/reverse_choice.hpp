@@ -32,7 +32,7 @@ class ReverseModelChoice {
   std::string json_name() const;
 
  private:
-  const VehicleParameters& parameters_;
+  VehicleParameters parameters_;
   std::string name_;
   std::optional<PaddleForceMap> force_map_;
   std::optional<ThrustMap> thrust_map_;

@@ -6,6 +6,7 @@
 #include "aqua/allocation.hpp"
 #include "commands.hpp"
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 #include "json_writer.hpp"
 #include "reverse_choice.hpp"
 
@@ -48,6 +49,12 @@ int run(const ReverseArguments& a) {
         throw InputError("", "--force",
                          std::string("the paddles cannot produce this force: paddle ") +
                              paddle_names[i] + ": " + r.paddles[i].reason + fallback_note);
+  if (r.allocation.yaw_scale < 1.0)
+    std::cerr << "aqua: warning: --force: the yaw moment is limited to "
+              << floquet::format_number(r.allocation.achieved[5], 4) << " of "
+              << floquet::format_number(r.allocation.command[5], 4)
+              << " N m, so that every paddle keeps a forward force of at least "
+                 "gait.min_thrust_share x Fx/6\n";
   if (a.json) {
     floquet::cli::JsonWriter w;
     w.begin_object();
@@ -86,11 +93,7 @@ int run(const ReverseArguments& a) {
       "command after (2.26): Fx %.4g  Fz %.4g N;  Mx %.4g  My %.4g  Mz %.4g N m "
       "(allocation residual %.1e)\n",
       c[0], c[2], c[3], c[4], c[5], r.allocation.residual);
-  if (r.allocation.yaw_scale < 1.0)
-    std::printf(
-        "yaw moment limited to %.4g N m (%.3g %%): every paddle keeps a forward force of at "
-        "least gait.min_thrust_share x Fx/6\n",
-        r.allocation.achieved[5], 100.0 * r.allocation.yaw_scale);
+
   std::printf("%-13s %9s %9s %9s %10s %12s %9s %10s  %s\n", "paddle", "fx (N)", "fz (N)", "T (N)",
               "offset deg", "amplitude deg", "period s", "flow kg/s", "status");
   for (int i = 0; i < paddle_count; ++i) {
@@ -119,7 +122,8 @@ Action add_reverse_command(CLI::App& app) {
   command->add_option("--speed", a.speed, "surge speed U (m/s)");
   command->add_flag("--json", a.json, "machine-readable output");
   command->add_flag("--allow-fallback", a.allow_fallback,
-                    "report (A0, P0) for paddles with no solution instead of failing");
+                    "report paddles with no solution instead of failing (the closest force "
+                    "they give on the force map; A0, P0 on the thrust map and the law)");
   command
       ->add_option("--reverse-model", a.reverse_model,
                    std::string("the reverse model, ") + reverse_model_help +

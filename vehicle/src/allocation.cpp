@@ -30,19 +30,20 @@ Eigen::Matrix<double, 6, 12> allocation_matrix(const VehicleParameters& paramete
 
 namespace {
 
-// The largest s in [0, 1] with base_x + s yaw_x >= share F_x / 6 on every paddle (F_x > 0 and a
-// base that meets the floor; otherwise 1: nothing to keep).
+// The largest s in [0, 1] with base_x + s yaw_x >= floor_i on every paddle, where the floor is
+// share F_x / 6, or the paddle's base force when the command without the yaw moment already asks
+// for less (a pitch moment with hips off the x–y plane): the yaw moment then may not lower it
+// further. F_x <= 0 (braking, idle): 1, the thesis's allocation.
 double yaw_scale_keeping_thrust(const PaddleForces& base, const PaddleForces& yaw_part,
                                 double surge_force, double share) {
-  const double floor = share * surge_force / paddle_count;
   if (!(share > 0.0) || !(surge_force > 0.0)) return 1.0;
   double scale = 1.0;
   for (int i = 0; i < paddle_count; ++i) {
-    if (base[i] < floor) return 1.0;  // the command itself asks for less: not a yaw effect
+    const double floor = std::min(share * surge_force / paddle_count, base[i]);
     const double end = base[i] + yaw_part[i];
     if (end < floor) scale = std::min(scale, (base[i] - floor) / (base[i] - end));
   }
-  return scale;
+  return std::max(scale, 0.0);
 }
 
 }  // namespace

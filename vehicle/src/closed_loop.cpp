@@ -171,7 +171,9 @@ ClosedLoopResult run_loop(const VehicleParameters& parameters, const PaddleForce
   if (loop.unrealised() > 0)
     result.warn("the paddles could not produce the commanded force at " +
                 std::to_string(loop.unrealised()) + " of " + std::to_string(result.updates.size()) +
-                " updates (they gave the closest force they could), " + loop.first_shortfall());
+                " updates (they gave the closest force they could, or the allocation limited the "
+                "yaw moment to keep every paddle thrusting forward), " +
+                loop.first_shortfall());
   return result;
 }
 

@@ -26,9 +26,10 @@ Eigen::Matrix<double, 6, 12> allocation_matrix(const VehicleParameters& paramete
 
 struct ForceAllocation {
   Vector6 command = Vector6::Zero();  // f of (2.26): F_y turned into yaw, M_z + k F_y (N, N m)
-  PaddleForces paddle_forces = PaddleForces::Zero();  // minimum-norm f_p with A f_p = command
-  Vector6 achieved = Vector6::Zero();                 // A f_p
-  double residual = 0.0;  // ‖A f_p − command‖ / max(1, ‖command‖)
+  // The minimum-norm f_p with A f_p = command, its yaw part scaled by yaw_scale.
+  PaddleForces paddle_forces = PaddleForces::Zero();
+  Vector6 achieved = Vector6::Zero();  // A f_p
+  double residual = 0.0;               // ‖A f_p − command‖ / max(1, ‖command‖)
   // The share of the yaw moment M_z + k F_y realised (1 unless the thrust floor limited it).
   double yaw_scale = 1.0;
 };
@@ -36,9 +37,12 @@ struct ForceAllocation {
 // Minimum-norm allocation (H = I in 2.25) after the lateral-force conversion (2.26), with one
 // departure: when F_x > 0, the yaw moment's part of the solution is scaled down (yaw_scale < 1)
 // as far as needed to keep every paddle's forward force f_x at least
-// gait.min_thrust_share · F_x / 6. The thesis's allocation lowers the thrust of one side for a yaw
-// moment until, at cruise thrust, a paddle turns backwards (λ ≈ −90°), and the flipping paddles
-// roll the vehicle over (docs/aqua-model.md §4.4). F_x, F_z, M_x and M_y are kept exactly.
+// gait.min_thrust_share · F_x / 6 (or its force without the yaw moment, if that is lower). The
+// thesis's allocation lowers the thrust of one side for a yaw moment until, at cruise thrust, a
+// paddle turns backwards (λ ≈ −90°), and the flipping paddles roll the vehicle over
+// (docs/aqua-model.md §4.4). F_x, F_z, M_x and M_y are kept exactly. The yaw moment allowed
+// vanishes as F_x → 0⁺ (no forward thrust to share); the limit is off for F_x <= 0, where a yaw
+// moment needs a backward paddle anyway.
 // Throws floquet::InputError for non-finite forces.
 ForceAllocation allocate_forces(const VehicleParameters& parameters, const Vector6& force);
 

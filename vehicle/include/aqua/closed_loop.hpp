@@ -42,7 +42,9 @@ struct ControlUpdate {
   ControllerInput input;            // t, measured state, paddle phase, reference
   Vector6 force = Vector6::Zero();  // f the controller commanded (N, N m)
   Gait gait{};                      // the reverse model's commands (idle gait in ideal-force mode)
-  bool realised = true;             // false when some paddle could not produce its force
+  // false when some paddle could not produce its force, or the allocation limited the yaw
+  // moment (its thrust floor, allocation.hpp)
+  bool realised = true;
   std::vector<double> diagnostics;  // the controller's diagnostics() at this update
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "aqua/allocation.hpp"
 #include "aqua/body.hpp"
 #include "floquet/errors.hpp"
 
@@ -135,6 +136,8 @@ bool MiacOptions::is_valid(std::string* why) const {
                   "cancelled_rows[" + std::to_string(i) + "]", "must be 0 or 1");
   check.require(trim_velocity.allFinite(), "trim_velocity", "must be finite");
   check.require(trim_force.allFinite(), "trim_force", "must be finite");
+  check.require(trim_force[1] == 0.0, "trim_force[1]",
+                "must be 0 (the paddles make no sway force, 2.26)");
   check.require(std::isfinite(yaw_stabilizer) && yaw_stabilizer <= 0.0, "yaw_stabilizer",
                 "must be a finite number <= 0 (a stabilizing yaw-rate gain)");
   check.require(substeps >= 1 && substeps <= 100000, "substeps", "must be in [1, 100000]");
@@ -180,9 +183,7 @@ MiacEstimate miac_initial_model(const floquet::Model& linear_model, double yaw_s
 
 MiacController::MiacController(const VehicleParameters& parameters,
                                const floquet::Model& linear_model, const MiacOptions& options)
-    : options_(validated(options)),
-      k_yaw_from_Fy_(parameters.gait.k_yaw_from_Fy),
-      pid_(options.pid) {
+    : options_(validated(options)), parameters_(parameters), pid_(options.pid) {
   initial_ = miac_initial_model(linear_model, options.yaw_stabilizer);
   require_inverse_mass(parameters, initial_.B_hat);
   require_stable(initial_.A_hat);
@@ -215,25 +216,29 @@ Vector6 MiacController::update(const ControllerInput& input, double dt,
     throw floquet::NumericalError("miac controller: the estimate B_hat became singular at t = " +
                                   std::to_string(input.t) + " s");
   // (4.5): the identified model's cancellation plus the PID terms of (3.5).
-  const Vector6 model_term = options_.trim_force - lu.solve(e.A_hat * dv);
-  const Vector6 u =
-      model_term.cwiseProduct(options_.cancelled_rows) + pid_.force(input, dt, s, pid_offset);
+  const Vector6 model_term = -lu.solve(e.A_hat * dv);
+  const Vector6 u = options_.trim_force + model_term.cwiseProduct(options_.cancelled_rows) +
+                    pid_.force(input, dt, s, pid_offset);
   Vector6 f = u;
   f[5] += options_.yaw_stabilizer * input.nu[5];  // the stabilizer of (4.2) on the vehicle
   pack(e, s);
   s.segment<6>(v_prev_offset) = dv;
+  // What the paddles are asked to make of u: the yaw moment scaled as the allocation scales the
+  // command f (with the stabilizer) it is sent.
   s.segment<6>(u_prev_offset) =
-      (options_.lateral_force_to_yaw ? realised(u) : u) - options_.trim_force;
+      (options_.lateral_force_to_yaw ? realised(u, allocate_forces(parameters_, f).yaw_scale) : u) -
+      options_.trim_force;
   if (!f.allFinite() || !s.allFinite())
     throw floquet::NumericalError(
         "miac controller: the force is not finite at t = " + std::to_string(input.t) + " s");
   return f;
 }
 
-Vector6 MiacController::realised(const Vector6& f) const {
+Vector6 MiacController::realised(const Vector6& f, double yaw_scale) const {
   Vector6 r = f;
-  r[5] += k_yaw_from_Fy_ * f[1];  // (2.26), as allocate_forces applies it
+  r[5] += parameters_.gait.k_yaw_from_Fy * f[1];  // (2.26), as allocate_forces applies it
   r[1] = 0.0;
+  r[5] *= yaw_scale;  // as far as the allocation's thrust floor lets the paddles make it
   return r;
 }
 

@@ -7,7 +7,10 @@
 //   adaptive laws (3.25)    Â' = Γ₁ ε x̂ᵀ,      B̂' = Γ₂ ε uᵀ   (Γ₁, Γ₂ diagonal: row i by Γ_i)
 //   control law (4.5)       u = −B̂⁻¹ Â v + K_d e_v + J⁻¹ K_p e_s + J⁻¹ K_I ∫e_s
 //   stabilizer (4.2)        f = u + K_s v, K_s zero but for its (6,6) entry (yaw rate)
-// The parallel model is fed u as the paddles realise it, after (2.26) (F_y → k F_y in M_z).
+// About a trim (v₀, f₀) (MiacOptions::trim_*, the paddle loop's default) v, x̂ and u above are
+// the deviations v − v₀, u − f₀, and the law is u = f₀ − B̂⁻¹ Â (v − v₀) + PID.
+// The parallel model is fed u as the paddles are asked to make it: after (2.26) (F_y → k F_y in
+// M_z) and the allocation's limit on the yaw moment (allocation.hpp).
 // Â₀, B̂₀ are the period averages of the linear model's A(t) top-left and B(t) top blocks, with
 // the stabilizer folded in: Â₀ = Ā + B̄ K_s (4.2). u, the identified model's input, is the force
 // without the stabilizer, since the identified plant is the augmented one (4.2).
@@ -17,7 +20,9 @@
 // command (what the vehicle was given over the interval).
 //
 //   VehicleLinearization lin = linearize_straight_swim(parameters, {}, options);
-//   MiacController miac(parameters, lin.model, MiacOptions{});
+//   MiacController miac(parameters, lin.model, miac_paddle_loop_options(lin.swim));
+//   // MiacOptions{} is (4.5) as printed (absolute, all six rows, tuned Γ): it tumbles through
+//   // the paddles (docs/controllers-miac.md).
 #pragma once
 
 #include <functional>
@@ -48,7 +53,8 @@ struct MiacOptions {
   // K_s,66 of (4.2) (N m s/rad, <= 0): f_N += K_s,66 r. 0: our averaged velocity model is
   // already stable (slowest eigenvalue −0.105 1/s, docs/controllers-miac.md).
   double yaw_stabilizer = 0.0;
-  // Rows of (4.5)'s model-based term −B̂_top⁻¹ Â_top v that are applied (1) or dropped (0). All six
+  // Rows of (4.5)'s model-based term −B̂_top⁻¹ Â_top v (about the trim: −B̂⁻¹Â (v − v₀); f₀ is
+  // added on every row) that are applied (1) or dropped (0). All six
   // is the thesis's law; through the paddles it cancels the fins' heave, roll and pitch damping,
   // which the paddles cannot give back fast enough, and the vehicle tumbles (docs).
   Vector6 cancelled_rows = Vector6::Ones();
@@ -57,23 +63,23 @@ struct MiacOptions {
   // u = f₀ − B̂⁻¹ Â (v − v₀) + PID. Zero (the default) is the thesis's absolute form, which on a
   // model linearized about a moving trim cancels B̂⁻¹Â v₀ ≠ f₀ (docs/controllers-miac.md).
   Vector6 trim_velocity = Vector6::Zero();
-  Vector6 trim_force = Vector6::Zero();
+  Vector6 trim_force = Vector6::Zero();  // its F_y entry must be 0
   // Least number of RK4 substeps per update; more are taken when Γ x̂² or Γ u² demands it.
   int substeps = 10;
   bool is_valid(std::string* why) const;  // false with "gamma_A[3]: reason" in *why
 };
 
 // The MIAC for the loop through the paddles (docs/controllers-miac.md, "The paddle loop"): the
-// thesis's (4.5) with its model-based term applied on the surge row only and Γ₁ = Γ₂ = 0.01 ×
-// the tuned defaults. (4.5) on all six rows cancels the fins' heave, roll and pitch damping and
-// the vehicle tumbles; with the surge row only and the tuned Γ the surge loop chatters. The
-// identification (3.15, 3.25) still runs on all six rows, so Table 4-4's Â₄₄ and Â₅₅ are
-// estimated as in the thesis.
+// thesis's (4.5) about the trim's mean velocity and surge force (v₀, f₀), with its model-based
+// term applied on the surge row only and Γ₁ = Γ₂ = 0.01 × the tuned defaults. (4.5) on all six rows
+// cancels the fins' heave, roll and pitch damping and the vehicle tumbles; with the surge row only
+// and the tuned Γ the surge loop chatters. The identification (3.15, 3.25) still runs on all six
+// rows, so Table 4-4's Â₄₄ and Â₅₅ are estimated as in the thesis.
 MiacOptions miac_paddle_loop_options(const StraightSwim& trim);
 
 // The identified model and the parallel model's state.
 struct MiacEstimate {
-  Vector6 x_hat = Vector6::Zero();
+  Vector6 x_hat = Vector6::Zero();  // x̂ of (3.15): an estimate of v − v₀ (v₀ = 0: of v)
   Matrix6 A_hat = Matrix6::Zero();
   Matrix6 B_hat = Matrix6::Zero();
 };
@@ -99,7 +105,8 @@ class MiacController final : public Controller {
   std::string name() const override { return "miac"; }
   ControllerState initial_state(const ControllerInput& first) const override;
   Vector6 update(const ControllerInput& input, double dt, ControllerState& state) const override;
-  // "A_hat_11" … "A_hat_66" (the diagonal of Â, 1/s) and "epsilon_norm" (‖v − x̂‖ at the update).
+  // "A_hat_11" … "A_hat_66" (the diagonal of Â, 1/s) and "epsilon_norm" (‖v − v₀ − x̂‖ at the
+  // update).
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics(const ControllerState& state) const override;
 
@@ -107,12 +114,13 @@ class MiacController final : public Controller {
   MiacEstimate estimate(const ControllerState& state) const;
   const MiacEstimate& initial_model() const { return initial_; }
   const MiacOptions& options() const { return options_; }
-  // f after (2.26): the lateral force turned into yaw (k F_y added to M_z, F_y dropped).
-  Vector6 realised(const Vector6& f) const;
+  // f as the paddles are asked to make it: after (2.26) (k F_y added to M_z, F_y dropped), the
+  // yaw moment times the allocation's yaw_scale (its thrust floor, allocation.hpp).
+  Vector6 realised(const Vector6& f, double yaw_scale = 1.0) const;
 
  private:
   MiacOptions options_;
-  double k_yaw_from_Fy_;  // k of (2.26) (m)
+  VehicleParameters parameters_;  // for (2.26) and the allocation's thrust floor
   MiacEstimate initial_;
   PidTerms pid_;
 };

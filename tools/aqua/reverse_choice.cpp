@@ -1,6 +1,9 @@
 #include "reverse_choice.hpp"
 
+#include <iostream>
+
 #include "floquet/errors.hpp"
+#include "floquet/format.hpp"
 
 namespace aqua::cli {
 
@@ -36,6 +39,15 @@ std::string ReverseModelChoice::description() const {
 
 std::string ReverseModelChoice::json_name() const {
   return force_map_ ? "force-map" : thrust_map_ ? "forward-model-map" : "thesis-law-2.29";
+}
+
+void warn_if_yaw_limited(const ForceAllocation& allocation) {
+  if (allocation.yaw_scale >= 1.0) return;
+  std::cerr << "aqua: warning: --force: the yaw moment is limited to "
+            << floquet::format_number(allocation.achieved[5], 4) << " of "
+            << floquet::format_number(allocation.command[5], 4)
+            << " N m, so that every paddle keeps a forward force of at least "
+               "gait.min_thrust_share x Fx/6\n";
 }
 
 }  // namespace aqua::cli

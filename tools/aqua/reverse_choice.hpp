@@ -38,6 +38,10 @@ class ReverseModelChoice {
   std::optional<ThrustMap> thrust_map_;
 };
 
+// "aqua: warning: --force: the yaw moment is limited to ... of ... N m, ..." on stderr when the
+// allocation's thrust floor scaled the yaw moment (allocation.hpp); nothing otherwise.
+void warn_if_yaw_limited(const ForceAllocation& allocation);
+
 // The names, for CLI11's IsMember check and the help text.
 inline constexpr const char* reverse_model_help =
     "force-map (default: the forward model's mean force vector, fins' lift included, at P0; as "

@@ -49,12 +49,7 @@ int run(const ReverseArguments& a) {
         throw InputError("", "--force",
                          std::string("the paddles cannot produce this force: paddle ") +
                              paddle_names[i] + ": " + r.paddles[i].reason + fallback_note);
-  if (r.allocation.yaw_scale < 1.0)
-    std::cerr << "aqua: warning: --force: the yaw moment is limited to "
-              << floquet::format_number(r.allocation.achieved[5], 4) << " of "
-              << floquet::format_number(r.allocation.command[5], 4)
-              << " N m, so that every paddle keeps a forward force of at least "
-                 "gait.min_thrust_share x Fx/6\n";
+  warn_if_yaw_limited(r.allocation);
   if (a.json) {
     floquet::cli::JsonWriter w;
     w.begin_object();

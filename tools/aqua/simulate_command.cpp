@@ -127,12 +127,7 @@ SimulationResult simulate_force_command(const SimulateArguments& a,
     for (const PaddleMotion& m : at_start.paddles)
       if (m.status == PaddleMotionStatus::fallback || !m.reason.empty())
         throw InputError("", "--force", "the paddles cannot produce this force: " + m.reason);
-  if (at_start.allocation.yaw_scale < 1.0)
-    std::cerr << "aqua: warning: --force: the yaw moment is limited to "
-              << floquet::format_number(at_start.allocation.achieved[5], 4) << " of "
-              << floquet::format_number(at_start.allocation.command[5], 4)
-              << " N m, so that every paddle keeps a forward force of at least "
-                 "gait.min_thrust_share x Fx/6\n";
+  warn_if_yaw_limited(at_start.allocation);
   CommandSchedule schedule;
   schedule.interval = a.update_interval > 0.0 ? a.update_interval : parameters.gait.P0;
   schedule.update = [&](double, const VehicleState& x) {

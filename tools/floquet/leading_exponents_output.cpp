@@ -122,6 +122,19 @@ std::string hill_json(const SparseModel& model, const HillResult& r, double tole
   return w.str() + "\n";
 }
 
+// The result as JSON or as a table on stdout, its warnings on stderr, and the exit code.
+template <class Result, class AsJson, class AsTable>
+int report(const Result& result, bool json, bool allow_unconverged, const AsJson& as_json,
+           const AsTable& as_table) {
+  if (json)
+    std::cout << as_json();
+  else
+    as_table();
+  for (const std::string& warning : result.warnings)
+    std::cerr << "floquet: warning: " << warning << "\n";
+  return unconverged_exit_code(result, allow_unconverged, "floquet", "the exponents");
+}
+
 }  // namespace
 
 std::optional<SparseModel> large_sparse_model(const std::filesystem::path& path) {
@@ -153,13 +166,10 @@ int run_leading_exponents(const SparseModel& model, const LeadingRequest& reques
                  p.steps, p.operator_applications, seconds, p.error_estimate, options.tolerance);
   };
   const LeadingExponentResult result = leading_exponents(model.A, options);
-  if (request.json)
-    std::cout << leading_json(model, result, options.tolerance);
-  else
-    print_table(model, result, options.tolerance);
-  for (const std::string& warning : result.warnings)
-    std::cerr << "floquet: warning: " << warning << "\n";
-  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
+  return report(
+      result, request.json, request.allow_unconverged,
+      [&] { return leading_json(model, result, options.tolerance); },
+      [&] { print_table(model, result, options.tolerance); });
 }
 
 int run_hill_exponents(const SparseModel& model, const HillRequest& request) {
@@ -171,13 +181,10 @@ int run_hill_exponents(const SparseModel& model, const HillRequest& request) {
   options.shift = request.shift;
   options.tolerance = request.tolerance;
   const HillResult result = hill_exponents(model.A, options);
-  if (request.json)
-    std::cout << hill_json(model, result, options.tolerance);
-  else
-    print_hill_table(model, result, options.tolerance);
-  for (const std::string& warning : result.warnings)
-    std::cerr << "floquet: warning: " << warning << "\n";
-  return unconverged_exit_code(result, request.allow_unconverged, "floquet", "the exponents");
+  return report(
+      result, request.json, request.allow_unconverged,
+      [&] { return hill_json(model, result, options.tolerance); },
+      [&] { print_hill_table(model, result, options.tolerance); });
 }
 
 }  // namespace floquet::cli

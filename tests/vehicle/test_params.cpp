@@ -81,6 +81,8 @@ TEST(AquaParameters, BadInputNamesFileFieldAndReason) {
       {"format: aqua-vehicle/1\nlimits:\n  period_min: 0.8\n  period_max: 0.5\n",
        "limits.period_max", "must be > limits.period_min"},
       {"format: aqua-vehicle/1\ngait:\n  P0: 3\n", "gait.P0", "within"},
+      {"format: aqua-vehicle/1\ngait:\n  min_thrust_share: 1\n", "gait.min_thrust_share",
+       "must be in [0, 1)"},
       {"format: aqua-vehicle/2\n", "format", "unsupported"},
       {"rho: 1000\n", "format", "missing"},
       {"format: aqua-vehicle/1\nbody: [1, 2\n", "", "not valid YAML"},

@@ -25,6 +25,7 @@ class ReverseModelChoice {
                      MotorModel motor);
 
   ReverseSolution solve(const Vector6& force, double surge_speed) const;
+  const std::string& name() const { return name_; }  // force-map, thrust-map or thesis-law
   // "forward-model force map", "forward-model thrust map" or "thesis law 2.29".
   std::string description() const;
   // The JSON value of `aqua reverse`'s thrust_model: "force-map", "forward-model-map" (the

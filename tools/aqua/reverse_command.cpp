@@ -37,10 +37,10 @@ int run(const ReverseArguments& a) {
   const ReverseModelChoice reverse(parameters, a.thesis_law ? "thesis-law" : a.reverse_model,
                                    motor_model(a.model));
   const ReverseSolution r = reverse.solve(force, a.speed);
-  const bool on_law = reverse.json_name() == "thesis-law-2.29";
+  const bool on_law = reverse.name() == "thesis-law";
   const char* range_note =
       on_law ? " (outside the 0.75-2.35 kg/s fit range)" : " (axial speed outside the thrust map)";
-  const char* fallback_note = reverse.json_name() == "force-map"
+  const char* fallback_note = reverse.name() == "force-map"
                                   ? " (--allow-fallback reports the closest force it can give)"
                                   : " (--allow-fallback returns A0, P0 as the thesis does)";
   if (!r.converged() && !a.allow_fallback)

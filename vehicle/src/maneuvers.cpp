@@ -44,14 +44,6 @@ Eigen::Vector3d attitude_at(const SwimProfile& p, double t,
   return a;
 }
 
-// (p, q, r) = J₂⁻¹(η₂) η̇₂, the inverse of (2.5) in closed form.
-Eigen::Vector3d body_rates(const Eigen::Vector3d& angles, const Eigen::Vector3d& rates) {
-  const double sf = std::sin(angles[0]), cf = std::cos(angles[0]);
-  const double st = std::sin(angles[1]), ct = std::cos(angles[1]);
-  return {rates[0] - rates[2] * st, rates[1] * cf + rates[2] * sf * ct,
-          -rates[1] * sf + rates[2] * cf * ct};
-}
-
 // The time derivative of body_rates along the motion (product rule on the closed form).
 Eigen::Vector3d body_rate_derivatives(const Eigen::Vector3d& a, const Eigen::Vector3d& d,
                                       const Eigen::Vector3d& dd) {
@@ -72,7 +64,7 @@ std::function<Reference(double)> swim_reference(const SwimProfile& p, double dur
     Vector6 v = Vector6::Zero();
     v[0] = p.surge.value(t);
     v.tail<3>() =
-        body_rates(attitude_at(p, t, p.attitude.value), attitude_at(p, t, p.attitude.rate));
+        detail::body_rates(attitude_at(p, t, p.attitude.value), attitude_at(p, t, p.attitude.rate));
     return v;
   };
   d.acceleration = [p](double t) {

@@ -81,6 +81,13 @@ Vector6 runge_kutta_step(const ReferenceDefinition& d, const Prescribed& start,
 
 }  // namespace
 
+Eigen::Vector3d body_rates(const Eigen::Vector3d& angles, const Eigen::Vector3d& rates) {
+  const double sf = std::sin(angles[0]), cf = std::cos(angles[0]);
+  const double st = std::sin(angles[1]), ct = std::cos(angles[1]);
+  return {rates[0] - rates[2] * st, rates[1] * cf + rates[2] * sf * ct,
+          -rates[1] * sf + rates[2] * cf * ct};
+}
+
 double reference_grid_step(double duration) {
   return std::max(1e-3, duration / 1e5);
 }

@@ -22,6 +22,10 @@ struct ReferenceDefinition {
   Vector6 initial_position = Vector6::Zero();  // s_d(0) of the integrated entries
 };
 
+// (p, q, r) = J₂⁻¹(η₂) η̇₂, the inverse of (2.5) in closed form, for angles (φ, θ, ψ) and their
+// rates.
+Eigen::Vector3d body_rates(const Eigen::Vector3d& angles, const Eigen::Vector3d& rates);
+
 // The grid step used for a reference of this duration: 1 ms, coarser for references longer than
 // 100 s so that the table stays below 10⁵ cells (about 15 MB).
 double reference_grid_step(double duration);

@@ -144,9 +144,9 @@ UturnManeuver make_uturn_maneuver(const UturnDesign& design, const UturnOptions&
     const double s = table->at(t), u = speed_at(design, options, s);
     const UturnPathPoint p = uturn_path_point(design.distance, design.radius, s);
     const auto [phi, phi_rate] = bank_at(design, options, t_in, t_out, t);
-    const double psi_rate = u * p.curvature;
     Vector6 v = Vector6::Zero();
-    v << u, 0.0, 0.0, phi_rate, psi_rate * std::sin(phi), psi_rate * std::cos(phi);
+    v[0] = u;
+    v.tail<3>() = detail::body_rates({phi, 0.0, p.heading}, {phi_rate, 0.0, u * p.curvature});
     return v;
   };
   detail::ReferenceDefinition d;

@@ -72,6 +72,14 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
+# The U-turn optimization (vehicle/): pagmo2's population methods and NLopt's COBYLA.
+find_package(Pagmo REQUIRED)
+find_package(NLopt REQUIRED)
+if(TARGET NLopt::nlopt_cxx)
+  set(FLOQUET_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  set(FLOQUET_NLOPT_TARGET NLopt::nlopt)
+endif()
 # Krylov eigensolvers (header-only) for the leading multipliers of large sparse models.
 find_package(Spectra 1.0 REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
 # Distributed stability charts (mpirun -np K floquet chart …) when OpenMPI is installed.

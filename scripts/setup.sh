@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev
   libboost-dev libmuparser-dev libspectra-dev libsuitesparse-dev python3-scipy python3-matplotlib
   libopenmpi-dev openmpi-bin
+  libpagmo-dev libnlopt-dev libnlopt-cxx-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
   clang clang-format libclang-rt-14-dev
 )

@@ -127,7 +127,7 @@ add_executable(test_vehicle
   vehicle/test_directional_stability.cpp
   vehicle/test_agreement.cpp
   vehicle/test_vehicle_state.cpp
-  vehicle/test_uturn.cpp
+  vehicle/test_uturn.cpp vehicle/test_uturn_guidance.cpp vehicle/test_uturn_optimizer.cpp
   vehicle/test_periodic_vehicle.cpp
   vehicle/test_maneuvers.cpp
   vehicle/test_tracking_metrics.cpp
@@ -171,7 +171,8 @@ target_compile_definitions(test_aqua_cli PRIVATE
 add_dependencies(test_aqua_cli aqua)
 floquet_add_gtests(test_aqua_cli cli)
 # (the reverse-model cases compute a thrust map first, ~1 s each)
-floquet_mark_slow(cli AquaCli.MiacLawSelectsTheControlLaw AquaCli.ForceCommandsGoThroughTheForceMapByDefault)
+floquet_mark_slow(cli AquaCli.MiacLawSelectsTheControlLaw AquaCli.ForceCommandsGoThroughTheForceMapByDefault
+  AquaCli.UturnOptimizesWritesTheTableAndPlotsThePaths)
 floquet_mark_slow(cli AquaCli.ThrustAndReverseJson AquaCli.BadInputExitsTwoWithOneLineAndNoOutputFile
   AquaCli.LinearizeThenGainsPlaceTheRequestedExponents
   AquaCli.LinearizeSpeedsWritesOneModelPerSpeedAndAnIndex

@@ -21,7 +21,7 @@ add_library(floquet_vehicle
   src/vehicle_linearization.cpp
   src/reference_table.cpp
   src/maneuvers.cpp
-  src/uturn.cpp
+  src/uturn.cpp src/uturn_guidance.cpp src/uturn_optimizer.cpp
   src/reference_file.cpp
   src/tracking_metrics.cpp
   src/controllers/pid.cpp
@@ -38,4 +38,5 @@ target_include_directories(floquet_vehicle PUBLIC
 set_target_properties(floquet_vehicle PROPERTIES EXPORT_NAME vehicle POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_vehicle
   PUBLIC floquet::periodic Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> floquet::linalg yaml-cpp Boost::headers Threads::Threads)
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> floquet::linalg yaml-cpp Boost::headers Threads::Threads
+          Pagmo::pagmo ${FLOQUET_NLOPT_TARGET})

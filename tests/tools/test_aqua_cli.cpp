@@ -1,6 +1,7 @@
 // End-to-end tests of the aqua CLI: exit codes, JSON keys, no partial output on bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -536,3 +537,65 @@ TEST(AquaCli, DurationAndStepCapsSayWhatTheCapIs) {
 }
 
 }  // namespace
+
+// `aqua uturn`: one short optimization (one generation of the swarm, no refinement) at D = 3 m,
+// its JSON keys and bounds, the table CSV and the paths plot.
+TEST(AquaCli, UturnOptimizesWritesTheTableAndPlotsThePaths) {
+  TemporaryFolder folder;
+  const std::string table = (folder.path() / "table.csv").string(),
+                    plot = (folder.path() / "paths.png").string();
+  const CliRun r =
+      aqua_cli({"uturn", "--distance", "3", "--max-generations", "1", "--refine-evaluations", "0",
+                "--json", "--out", table, "--plot", plot});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"settling_time", "semicircle_settling_time", "radius", "speed", "bank",
+                          "evaluations", "wall_time", "minimum_time"}) {
+    std::string quoted = "\"";
+    quoted.append(key).append("\":");
+    EXPECT_NE(r.out.find(quoted), std::string::npos) << key;
+  }
+  const double radius = json_number(r.out, "radius");
+  EXPECT_GE(radius, 0.05);
+  EXPECT_LE(radius, 1.5);
+  EXPECT_EQ(json_number(r.out, "speed"), 0.5);  // one variable: the thesis's fixed values
+  EXPECT_EQ(json_number(r.out, "bank"), 0.0);
+  EXPECT_EQ(json_number(r.out, "evaluations"), 16.0);  // 8 to start, 8 in the generation
+  EXPECT_EQ(json_number(r.out, "minimum_time"), 5.0);
+  EXPECT_NE(r.err.find("aqua: D = 3 m: generation 1: best"), std::string::npos) << r.err;
+  std::ifstream csv(table);
+  std::string header, row, extra;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header.rfind("distance,radius,speed,bank,settling_time", 0), 0u) << header;
+  EXPECT_EQ(row.rfind("3,", 0), 0u) << row;
+  EXPECT_FALSE(std::getline(csv, extra));
+  std::ifstream png(plot, std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(AquaCli, UturnRejectsBadInputWithOneLineAndNoFiles) {
+  TemporaryFolder folder;
+  const std::string table = (folder.path() / "table.csv").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--distance", "3", "--variables", "radius,depth"}, "--variables"},
+      {{"--distance", "3", "--variables", "speed,speed"}, "--variables"},
+      {{"--distance", "3", "--distances", "1:4"}, "--distance"},
+      {{}, "--distance"},
+      {{"--distances", "5:2"}, "--distances"},
+      {{"--distances", "1:x"}, "--distances"},
+      {{"--distance", "3", "--algorithm", "ga"}, "--algorithm"},
+      {{"--distance", "3", "--threads", "0"}, "--threads"},
+      {{"--distance", "3", "--controller", "lqr"}, "--controller"},
+  };
+  for (const auto& [extra, option] : cases) {
+    std::vector<std::string> args = {"uturn", "--out", table};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = aqua_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(table));
+  }
+}

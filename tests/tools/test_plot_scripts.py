@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """CTest test of the plot scripts (tools/plot/): plot_chart.py on small synthetic 2-D and 1-D chart
 CSVs written here, plot_multipliers.py on a synthetic `floquet exponents --json` object,
-plot_control.py on synthetic closed-loop runs (one, and two overlaid), and their bad-input
+plot_control.py on synthetic closed-loop runs (one, and two overlaid), plot_uturn.py on
+synthetic U-turn paths, and their bad-input
 behaviour (exit 2, one line on stderr, no file left).
 
     test_plot_scripts.py PLOT_DIR
@@ -106,9 +107,41 @@ def check_control_plots(folder):
                 os.path.join(bad, "missing", "x.png"), "--tracked", "u")
 
 
+def check_uturn_plots(folder):
+    """Two distances, each with an optimum and a semicircle flown as arcs of the right radius."""
+    paths = os.path.join(folder, "paths.csv")
+    with open(paths, "w") as f:
+        f.write("label,distance,radius,X,Y\n")
+        for d in (4.0, 8.0):
+            for label, r in (("optimum", 0.3 * d), ("semicircle", 0.5 * d)):
+                for i in range(101):
+                    a = math.pi * i / 100
+                    f.write(f"{label},{d},{r},{r * math.sin(a)},{0.5 * d - 0.5 * d * math.cos(a)}\n")
+    out = os.path.join(folder, "uturn.png")
+    r = run("plot_uturn.py", paths, out)
+    check(r.returncode == 0, f"uturn: exit 0 ({r.stderr!r})")
+    check_png(out, "uturn")
+    bad = os.path.join(folder, "bad-uturn")
+    os.mkdir(bad)
+    no_y = os.path.join(bad, "noy.csv")
+    with open(no_y, "w") as f:
+        f.write("label,distance,radius,X\noptimum,4,1,0\n")
+    text = os.path.join(bad, "text.csv")
+    with open(text, "w") as f:
+        f.write("label,distance,radius,X,Y\noptimum,4,one,0,0\n")
+    out_bad = os.path.join(bad, "x.png")
+    check_fails("uturn: missing file", bad, "plot_uturn.py", os.path.join(bad, "none.csv"),
+                out_bad)
+    check_fails("uturn: missing column", bad, "plot_uturn.py", no_y, out_bad)
+    check_fails("uturn: not a number", bad, "plot_uturn.py", text, out_bad)
+    check_fails("uturn: missing output folder", bad, "plot_uturn.py", paths,
+                os.path.join(bad, "missing", "x.png"))
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="floquet-plot-test-") as folder:
         check_control_plots(folder)
+        check_uturn_plots(folder)
         # 2-D: a tongue-like unstable region, first parameter slowest.
         chart2 = os.path.join(folder, "chart2.csv")
         with open(chart2, "w") as f:

@@ -153,6 +153,14 @@ TEST(Uturn, SettlingTimeIsWhereTheRmsBackFromXMinus5ReachesTheLimit) {
   std::vector<aqua::TrajectorySample> short_run = synthetic(D, [](double) { return 0.0; });
   short_run.resize(9000);  // ends at x = −4 m
   EXPECT_FALSE(aqua::uturn_settling(short_run, D, start).settling_time.has_value());
+  EXPECT_FALSE(aqua::uturn_settling(short_run, D, start).reached);
+  // Off the line at x = −5 m (an error of twice the limit that never decays): reached but not
+  // settled, however short the window back from N₅.
+  const aqua::UturnSettling off =
+      aqua::uturn_settling(synthetic(D, [&](double) { return 2.0 * limit; }), D, start);
+  EXPECT_TRUE(off.reached);
+  EXPECT_FALSE(off.settling_time.has_value());
+  EXPECT_NEAR(off.final_rms, 2.0 * limit, 1e-12);
 }
 
 }  // namespace

@@ -42,6 +42,10 @@ Action add_control_command(CLI::App& app);
 // `aqua compare-controllers --maneuver NAME [--controllers LIST] [--json] [--plot FILE.png]
 //  [--out-dir DIR]`: the controllers side by side (thesis Table 4-3).
 Action add_compare_controllers_command(CLI::App& app);
+// `aqua uturn --distance D | --distances A:B[:STEP] [--variables radius,speed,bank]
+//  [--algorithm pso|thesis-ga] [--seed S] [--json] [--out TABLE.csv] [--plot PATHS.png]`:
+// the optimal U-turn (thesis ch. 5).
+Action add_uturn_command(CLI::App& app);
 
 // Shared option handling.
 struct ModelOptions {

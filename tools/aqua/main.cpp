@@ -22,7 +22,8 @@ int main(int argc, char** argv) try {
                                      {"linearize", add_linearize_command(app)},
                                      {"gains", add_gains_command(app)},
                                      {"control", add_control_command(app)},
-                                     {"compare-controllers", add_compare_controllers_command(app)}},
+                                     {"compare-controllers", add_compare_controllers_command(app)},
+                                     {"uturn", add_uturn_command(app)}},
                                     "aqua");
 } catch (const std::bad_alloc&) {
   std::fputs("aqua: error: out of memory\n", stderr);

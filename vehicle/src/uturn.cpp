@@ -67,17 +67,15 @@ UturnPathPoint uturn_path_point(double distance, double radius, double s) {
   return p;
 }
 
-namespace {
-
-// u_d along the path: u_in, raised on the straight to straight_speed (linear ramps over its first
-// and last quarter) when u_in is below it.
-double speed_at(const UturnDesign& d, const UturnOptions& o, double s) {
+double uturn_reference_speed(const UturnDesign& d, const UturnOptions& o, double s) {
   const double quarter = 0.5 * floquet::pi * d.radius, straight = d.distance - 2.0 * d.radius;
   const double top = std::max(d.speed, o.straight_speed);
   if (straight <= 0.0 || s <= quarter || s >= quarter + straight) return d.speed;
   const double into = s - quarter, left = quarter + straight - s, ramp = 0.25 * straight;
   return d.speed + (top - d.speed) * std::min({1.0, into / ramp, left / ramp});
 }
+
+namespace {
 
 // s(t) on a uniform grid, by the classical Runge–Kutta method on ds/dt = u_d(s), from
 // s(0) = −lead_in to beyond s_end.
@@ -93,7 +91,7 @@ struct ArcLengthTable {
 
 ArcLengthTable arc_length_table(const UturnDesign& d, const UturnOptions& o, double s_end) {
   ArcLengthTable table;
-  const auto rate = [&](double s) { return speed_at(d, o, s); };
+  const auto rate = [&](double s) { return uturn_reference_speed(d, o, s); };
   double s = -o.lead_in;
   table.s.push_back(s);
   while (s < s_end || table.s.size() < 2) {
@@ -141,7 +139,7 @@ UturnManeuver make_uturn_maneuver(const UturnDesign& design, const UturnOptions&
   // ν_d(t) and η_d(t) from the path at s(t); v̇_d by central differences of ν_d (the grid's
   // interpolation makes ν_d piecewise linear, so a difference over a few cells is its slope).
   const auto velocity = [=](double t) {
-    const double s = table->at(t), u = speed_at(design, options, s);
+    const double s = table->at(t), u = uturn_reference_speed(design, options, s);
     const UturnPathPoint p = uturn_path_point(design.distance, design.radius, s);
     const auto [phi, phi_rate] = bank_at(design, options, t_in, t_out, t);
     Vector6 v = Vector6::Zero();
@@ -203,9 +201,12 @@ UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, doubl
     }
   }
   if (n5 == samples.size()) return out;
+  out.reached = true;
   out.time_at_x_settled = samples[n5].t;
   const double limit = options.fraction * distance, t5 = samples[n5].t;
   const auto error = [&](std::size_t k) { return samples[k].x[state_index::Y] - distance; };
+  out.lateral_error = error(n5);
+  const bool settled_at_n5 = std::abs(error(n5)) <= limit;
   // Back from N₅: the integral I(t) of e² over [t, t5]; the RMS √(I/(t5 − t)) reaches the limit
   // where I(t) = limit² (t5 − t). Within an interval e is linear, so that is a cubic in t; it is
   // solved by bisection on the exact integral.
@@ -233,7 +234,7 @@ UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, doubl
     whole += squared_error_integral(error(k - 1), error(k), samples[k].t - samples[k - 1].t);
   out.final_rms = std::sqrt(whole / std::max(t5 - turn_start, 1e-300));
   // Never above the limit back to the turn's start: settled from the start.
-  out.settling_time = (settled ? *settled : turn_start) - turn_start;
+  if (settled_at_n5) out.settling_time = (settled ? *settled : turn_start) - turn_start;
   return out;
 }
 

@@ -55,6 +55,10 @@ struct UturnOptions {
   bool is_valid(std::string* why) const;
 };
 
+// u_d at arc length s (m/s): u_in, raised on the straight between the turns to
+// options.straight_speed (linear ramps over its first and last quarter) when u_in is below it.
+double uturn_reference_speed(const UturnDesign& design, const UturnOptions& options, double s);
+
 // The reference of §5.2 along the path: u_d(s), the bank φ_d(t) rising at bank_rate from the
 // first turn's start to φ_in, held to the second turn's end and returned to 0 at the same rate,
 // ψ_d the path's heading, z_d = θ_d = 0; body rates p = φ̇, q = ψ̇ sin φ, r = ψ̇ cos φ (2.5 at
@@ -79,9 +83,13 @@ struct UturnSettlingOptions {
   double x_settled = -5.0;  // x at N₅ (m)
 };
 struct UturnSettling {
-  std::optional<double> settling_time;  // (s) from the turn's start; nullopt: x never reached
-  double time_at_x_settled = 0.0;       // t(N₅) (s), when reached
-  double final_rms = 0.0;               // the RMS of y − D over the whole [turn_start, t(N₅)]
+  // (s) from the turn's start; nullopt when x_settled is never reached, or when it is reached
+  // with |y − D| above the limit (the RMS over a window ending at N₅ tends to |y − D| at N₅).
+  std::optional<double> settling_time;
+  bool reached = false;            // x_settled reached on the far side
+  double time_at_x_settled = 0.0;  // t(N₅) (s), when reached
+  double lateral_error = 0.0;      // y − D at N₅ (m), when reached
+  double final_rms = 0.0;          // the RMS of y − D over the whole [turn_start, t(N₅)]
 };
 UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, double distance,
                              double turn_start, const UturnSettlingOptions& options = {});

@@ -1,0 +1,144 @@
+// The U-turn optimizer (uturn_optimizer.hpp) on synthetic costs with known optima: the thesis's GA
+// and the particle swarm find them, stay within the bounds (5.3) and give the same result for the
+// same seed on any thread count; the cost orders unsettled runs after settled ones.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "aqua/uturn_optimizer.hpp"
+#include "floquet/errors.hpp"
+
+namespace {
+
+using aqua::UturnDesign;
+
+// Smooth, with its minimum 10 s at R = 1.7 m, u = 0.42 m/s, φ = 0.3 rad (inside the bounds).
+double bowl(const UturnDesign& d) {
+  return 10.0 + 4.0 * (d.radius - 1.7) * (d.radius - 1.7) +
+         30.0 * (d.speed - 0.42) * (d.speed - 0.42) + (d.bank - 0.3) * (d.bank - 0.3);
+}
+
+TEST(UturnOptimizer, BothMethodsFindTheOptimumOfASyntheticCost) {
+  for (const char* algorithm : {"pso", "thesis-ga"}) {
+    aqua::UturnOptimizationOptions o;
+    o.algorithm = algorithm;
+    o.speed = o.bank = true;
+    o.improvement = 1e-6;
+    o.refine_evaluations = 60;
+    const aqua::UturnOptimum best = aqua::optimize_uturn(6.0, bowl, o);
+    EXPECT_NEAR(best.design.radius, 1.7, 0.02) << algorithm;
+    EXPECT_NEAR(best.design.speed, 0.42, 0.01) << algorithm;
+    EXPECT_NEAR(best.design.bank, 0.3, 0.05) << algorithm;
+    EXPECT_NEAR(best.cost, 10.0, 2e-3) << algorithm;
+    EXPECT_LE(best.cost, best.population_best) << algorithm;
+    EXPECT_EQ(best.design.distance, 6.0);
+    EXPECT_GT(best.generations, 0);
+    EXPECT_EQ(best.evaluations, 12 + 12 * best.generations + best.refinement_evaluations)
+        << algorithm;
+  }
+}
+
+TEST(UturnOptimizer, OneVariableKeepsTheThesisFixedValues) {
+  aqua::UturnOptimizationOptions o;  // radius only: u 0.5 m/s, φ 0
+  o.algorithm = "thesis-ga";
+  const aqua::UturnOptimum best = aqua::optimize_uturn(6.0, bowl, o);
+  EXPECT_NEAR(best.design.radius, 1.7, 0.02);
+  EXPECT_EQ(best.design.speed, 0.5);
+  EXPECT_EQ(best.design.bank, 0.0);
+  EXPECT_EQ(best.evaluations, 8 + 8 * best.generations + best.refinement_evaluations);
+}
+
+TEST(UturnOptimizer, TheSameSeedGivesTheSameOptimumOnAnyThreadCount) {
+  aqua::UturnOptimizationOptions o;
+  o.speed = true;
+  o.seed = 7;
+  o.threads = 1;
+  const aqua::UturnOptimum one = aqua::optimize_uturn(6.0, bowl, o);
+  for (const int threads : {2, 3}) {
+    o.threads = threads;
+    const aqua::UturnOptimum many = aqua::optimize_uturn(6.0, bowl, o);
+    EXPECT_EQ(many.design.radius, one.design.radius);
+    EXPECT_EQ(many.design.speed, one.design.speed);
+    EXPECT_EQ(many.cost, one.cost);
+    EXPECT_EQ(many.evaluations, one.evaluations);
+  }
+  o.seed = 8;
+  const aqua::UturnOptimum other = aqua::optimize_uturn(6.0, bowl, o);
+  EXPECT_NE(other.design.radius, one.design.radius);
+}
+
+TEST(UturnOptimizer, OptimaOnTheBoundsStayWithinThem) {
+  aqua::UturnOptimizationOptions o;
+  o.speed = o.bank = true;
+  // Falls with R and φ, rises with u: the corner R = D/2, u = 0.3 m/s, φ = π/2.
+  const aqua::UturnCost corner = [](const UturnDesign& d) {
+    return 20.0 - d.radius + 10.0 * d.speed - d.bank;
+  };
+  for (const char* algorithm : {"pso", "thesis-ga"}) {
+    o.algorithm = algorithm;
+    const aqua::UturnOptimum best = aqua::optimize_uturn(4.0, corner, o);
+    EXPECT_LE(best.design.radius, 2.0) << algorithm;
+    EXPECT_GE(best.design.speed, 0.3) << algorithm;
+    EXPECT_LE(best.design.bank, 0.5 * std::numbers::pi) << algorithm;
+    EXPECT_NEAR(best.design.radius, 2.0, 0.02) << algorithm;
+    EXPECT_NEAR(best.design.speed, 0.3, 0.01) << algorithm;
+    std::string why;
+    EXPECT_TRUE(best.design.is_valid(&why)) << why;
+  }
+}
+
+TEST(UturnOptimizer, BadOptionsAreInputErrors) {
+  aqua::UturnOptimizationOptions none;
+  none.radius = false;
+  EXPECT_THROW(aqua::optimize_uturn(6.0, bowl, none), floquet::InputError);
+  aqua::UturnOptimizationOptions unknown;
+  unknown.algorithm = "ga";
+  EXPECT_THROW(aqua::optimize_uturn(6.0, bowl, unknown), floquet::InputError);
+  EXPECT_THROW(aqua::optimize_uturn(std::nan(""), bowl, {}), floquet::InputError);
+  aqua::UturnOptimizationOptions threads;
+  threads.threads = 0;
+  EXPECT_THROW(aqua::optimize_uturn(6.0, bowl, threads), floquet::InputError);
+}
+
+TEST(UturnOptimizer, FailedFlightsArePenalisedAndOtherErrorsReachTheCaller) {
+  // Designs beyond R = 2.5 m "tumble": they cost 3000 and the optimum is found among the rest.
+  const aqua::UturnCost tumbling = [](const UturnDesign& d) {
+    if (d.radius > 2.5) throw floquet::NumericalError("the vehicle tumbled");
+    return bowl(d);
+  };
+  const aqua::UturnOptimum best = aqua::optimize_uturn(8.0, tumbling, {});
+  EXPECT_NEAR(best.design.radius, 1.7, 0.02);
+  // Any other exception ends the run, from the parallel population (pso on 2 threads) and from
+  // the refinement (the 17th evaluation, after 8 + 8 in one generation).
+  const aqua::UturnCost broken = [](const UturnDesign&) -> double {
+    throw std::runtime_error("broken cost");
+  };
+  EXPECT_THROW(aqua::optimize_uturn(6.0, broken, {}), std::runtime_error);
+  std::atomic<int> calls{0};
+  const aqua::UturnCost late = [&](const UturnDesign& d) {
+    if (++calls > 16) throw std::runtime_error("broken in the refinement");
+    return bowl(d);
+  };
+  aqua::UturnOptimizationOptions one_generation;
+  one_generation.max_generations = 1;
+  EXPECT_THROW(aqua::optimize_uturn(6.0, late, one_generation), std::runtime_error);
+  EXPECT_EQ(calls.load(), 17);
+}
+
+TEST(UturnOptimizer, UnsettledRunsCostMoreThanAnySettledOne) {
+  aqua::UturnSettling settled;
+  settled.reached = true;
+  settled.settling_time = 25.0;
+  aqua::UturnSettling off;
+  off.reached = true;
+  off.lateral_error = -0.4;
+  const aqua::UturnSettling lost;
+  EXPECT_EQ(aqua::uturn_cost(settled), 25.0);
+  EXPECT_EQ(aqua::uturn_cost(off), 1000.4);
+  EXPECT_EQ(aqua::uturn_cost(lost), 2000.0);
+}
+
+}  // namespace

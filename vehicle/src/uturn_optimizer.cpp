@@ -60,14 +60,6 @@ bool UturnOptimizationOptions::is_valid(std::string* why) const {
   return check.ok();
 }
 
-std::vector<std::string> uturn_variable_names(const UturnOptimizationOptions& o) {
-  std::vector<std::string> names;
-  if (o.radius) names.emplace_back("radius");
-  if (o.speed) names.emplace_back("speed");
-  if (o.bank) names.emplace_back("bank");
-  return names;
-}
-
 namespace {
 
 // What every copy of the pagmo problem shares: the design space and the cost.

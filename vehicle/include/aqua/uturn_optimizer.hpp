@@ -102,9 +102,6 @@ struct UturnOptimum : floquet::Outcome {
   double population_best = 0.0;  // the best cost before the refinement
 };
 
-// The variable names of the options' mask, "radius,speed,bank" order.
-std::vector<std::string> uturn_variable_names(const UturnOptimizationOptions& options);
-
 // Throws floquet::InputError for bad options or distance.
 UturnOptimum optimize_uturn(double distance, const UturnCost& cost,
                             const UturnOptimizationOptions& options = {});

@@ -29,11 +29,13 @@ bool PaddleForceMapOptions::is_valid(std::string* why) const {
 
 namespace {
 
-// Up to four (node, weight) pairs of a uniform Catmull–Rom cubic at s (in node units); the
-// missing neighbours past an end are linear extrapolations, folded into the end nodes' weights.
+// Up to four (node, weight) pairs of a uniform Catmull–Rom cubic at s (in node units), with the
+// weights' derivatives d/ds; the missing neighbours past an end are linear extrapolations, folded
+// into the end nodes' weights.
 struct Stencil {
   std::array<int, 4> node{};
   std::array<double, 4> weight{};
+  std::array<double, 4> slope{};  // d weight / ds; zero where s was clamped to the table
 };
 
 std::array<double, 4> catmull_rom(double t) {
@@ -42,31 +44,44 @@ std::array<double, 4> catmull_rom(double t) {
           0.5 * (t3 - t2)};
 }
 
+std::array<double, 4> catmull_rom_slope(double t) {
+  const double t2 = t * t;
+  return {0.5 * (-3 * t2 + 4 * t - 1), 0.5 * (9 * t2 - 10 * t), 0.5 * (-9 * t2 + 8 * t + 1),
+          0.5 * (3 * t2 - 2 * t)};
+}
+
+// Folds an extrapolated neighbour's weight into the end nodes: v₋₁ = 2 v₀ − v₁ and
+// v_n = 2 v_{n−1} − v_{n−2}.
+void fold_ends(std::array<double, 4>& w, bool low, bool high) {
+  if (low) w[1] += 2 * w[0], w[2] -= w[0], w[0] = 0.0;
+  if (high) w[2] += 2 * w[3], w[1] -= w[3], w[3] = 0.0;
+}
+
 Stencil clamped_stencil(double s, int n) {
+  const bool clamped = !(s >= 0.0 && s <= n - 1);
   s = std::clamp(s, 0.0, static_cast<double>(n - 1));
   const int i = std::min(static_cast<int>(std::floor(s)), n - 2);
-  const std::array<double, 4> w = catmull_rom(s - i);
   Stencil st;
+  st.weight = catmull_rom(s - i);
+  if (!clamped) st.slope = catmull_rom_slope(s - i);
   for (int k = 0; k < 4; ++k)
-    st.node[k] = i - 1 + k, st.weight[k] = w[k];
-  if (st.node[0] < 0) {  // v₋₁ = 2 v₀ − v₁
-    st.node[0] = 0, st.weight[1] += 2 * w[0], st.weight[2] -= w[0], st.weight[0] = 0.0;
-    st.node[0] = st.node[1];
-  }
-  if (st.node[3] > n - 1) {  // v_n = 2 v_{n−1} − v_{n−2}
-    st.weight[2] += 2 * w[3], st.weight[1] -= w[3], st.weight[3] = 0.0;
-    st.node[3] = st.node[2];
-  }
+    st.node[k] = i - 1 + k;
+  const bool low = st.node[0]<0, high = st.node[3]> n - 1;
+  fold_ends(st.weight, low, high);
+  fold_ends(st.slope, low, high);
+  if (low) st.node[0] = st.node[1];
+  if (high) st.node[3] = st.node[2];
   return st;
 }
 
 Stencil periodic_stencil(double s, int n) {
   const double base = std::floor(s);
-  const std::array<double, 4> w = catmull_rom(s - base);
   Stencil st;
+  st.weight = catmull_rom(s - base);
+  st.slope = catmull_rom_slope(s - base);
   const int i = static_cast<int>(base);
   for (int k = 0; k < 4; ++k)
-    st.node[k] = ((i - 1 + k) % n + n) % n, st.weight[k] = w[k];
+    st.node[k] = ((i - 1 + k) % n + n) % n;
   return st;
 }
 
@@ -150,19 +165,81 @@ Eigen::Vector2d PaddleForceMap::mean_force(double amplitude, double offset,
   return f;
 }
 
-PaddleForceSolution PaddleForceMap::refine(const Eigen::Vector2d& force, double speed,
+// The table at one forward speed U, F(A_k, λ_j, U) at every amplitude and offset node: the speed
+// interpolation done once for all the evaluations of one solve.
+class PaddleForceMap::SpeedSlice {
+ public:
+  SpeedSlice(const PaddleForceMap& map, double forward_speed)
+      : map_(map), forces_(static_cast<std::size_t>(map.n_amplitude_) * map.n_offset_) {
+    const Stencil u = clamped_stencil(
+        (forward_speed - map.speed_min_) / (map.speed_max_ - map.speed_min_) * (map.n_speed_ - 1),
+        map.n_speed_);
+    for (int k_o = 0; k_o < map.n_offset_; ++k_o)
+      for (int k_a = 0; k_a < map.n_amplitude_; ++k_a) {
+        Eigen::Vector2d f = Eigen::Vector2d::Zero();
+        for (int i = 0; i < 4; ++i)
+          if (u.weight[i] != 0.0) f += u.weight[i] * map.node(k_a, k_o, u.node[i]);
+        forces_[static_cast<std::size_t>(k_o) * map.n_amplitude_ + k_a] = f;
+      }
+  }
+
+  // The offset's stencil, for evaluations at one offset and several amplitudes.
+  Stencil offset_stencil(double offset) const {
+    return periodic_stencil(offset / (2.0 * floquet::pi) * map_.n_offset_, map_.n_offset_);
+  }
+
+  // F at amplitude node k_a.
+  Eigen::Vector2d at_node(int k_amplitude, const Stencil& o) const {
+    Eigen::Vector2d f = Eigen::Vector2d::Zero();
+    for (int j = 0; j < 4; ++j)
+      if (o.weight[j] != 0.0) f += o.weight[j] * node(k_amplitude, o.node[j]);
+    return f;
+  }
+
+  // F(A, λ) at this speed, A clamped to the table, and its Jacobian ∂F/∂(A, λ) when `jacobian`
+  // is given (zero in A where A was clamped).
+  Eigen::Vector2d operator()(double amplitude, double offset,
+                             Eigen::Matrix2d* jacobian = nullptr) const {
+    const double per_amplitude =
+        (map_.n_amplitude_ - 1) / (map_.amplitude_max_ - map_.amplitude_min_);
+    const Stencil a =
+        clamped_stencil((amplitude - map_.amplitude_min_) * per_amplitude, map_.n_amplitude_);
+    const Stencil o = offset_stencil(offset);
+    Eigen::Vector2d f = Eigen::Vector2d::Zero(), df_da = f, df_dl = f;
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& v = node(a.node[k], o.node[j]);
+        f += o.weight[j] * a.weight[k] * v;
+        if (jacobian) df_da += o.weight[j] * a.slope[k] * v, df_dl += o.slope[j] * a.weight[k] * v;
+      }
+    if (jacobian) {
+      jacobian->col(0) = df_da * per_amplitude;
+      jacobian->col(1) = df_dl * (map_.n_offset_ / (2.0 * floquet::pi));
+    }
+    return f;
+  }
+
+ private:
+  const Eigen::Vector2d& node(int k_amplitude, int k_offset) const {
+    return forces_[static_cast<std::size_t>(k_offset) * map_.n_amplitude_ + k_amplitude];
+  }
+
+  const PaddleForceMap& map_;
+  std::vector<Eigen::Vector2d> forces_;  // index k_offset · n_amplitude + k_amplitude
+};
+
+PaddleForceMap::SpeedSlice PaddleForceMap::slice(double forward_speed) const {
+  return SpeedSlice(*this, forward_speed);
+}
+
+PaddleForceSolution PaddleForceMap::refine(const SpeedSlice& slice, const Eigen::Vector2d& force,
                                            double amplitude, double offset, double ceiling) const {
-  // Levenberg–Marquardt on r(A, λ) = F(A, λ, U) − force, A kept within its limits.
-  const auto residual = [&](double A, double l) -> Eigen::Vector2d {
-    return mean_force(A, l, speed) - force;
-  };
-  Eigen::Vector2d r = residual(amplitude, offset);
+  // Levenberg–Marquardt on r(A, λ) = F(A, λ, U) − force, A kept within its limits, with the
+  // interpolant's exact Jacobian.
+  Eigen::Matrix2d J;
+  Eigen::Vector2d r = slice(amplitude, offset, &J) - force;
   double mu = 1e-3;
   for (int iteration = 0; iteration < 60 && r.norm() > 1e-9; ++iteration) {
-    const double h = 1e-6;
-    Eigen::Matrix2d J;
-    J.col(0) = (residual(amplitude + h, offset) - residual(amplitude - h, offset)) / (2 * h);
-    J.col(1) = (residual(amplitude, offset + h) - residual(amplitude, offset - h)) / (2 * h);
     const Eigen::Matrix2d N = J.transpose() * J;
     const Eigen::Vector2d step =
         -(N + mu * Eigen::Matrix2d(N.diagonal().asDiagonal()) + 1e-12 * Eigen::Matrix2d::Identity())
@@ -170,9 +247,10 @@ PaddleForceSolution PaddleForceMap::refine(const Eigen::Vector2d& force, double 
              .solve(J.transpose() * r);
     const double A = std::clamp(amplitude + step[0], amplitude_min_, ceiling);
     const double l = offset + std::clamp(step[1], -0.3, 0.3);
-    const Eigen::Vector2d trial = residual(A, l);
+    Eigen::Matrix2d J_trial;
+    const Eigen::Vector2d trial = slice(A, l, &J_trial) - force;
     if (trial.norm() < r.norm()) {
-      amplitude = A, offset = l, r = trial, mu = std::max(mu * 0.3, 1e-9);
+      amplitude = A, offset = l, r = trial, J = J_trial, mu = std::max(mu * 0.3, 1e-9);
     } else {
       mu *= 10.0;
       if (mu > 1e8) break;
@@ -189,6 +267,10 @@ PaddleForceSolution PaddleForceMap::refine(const Eigen::Vector2d& force, double 
 }
 
 double PaddleForceMap::peak_amplitude(double forward_speed) const {
+  return peak_amplitude(slice(forward_speed));
+}
+
+double PaddleForceMap::peak_amplitude(const SpeedSlice& slice) const {
   // The thrust at the cruise offset stops growing with the sweep at A_peak (beyond it the blade
   // stalls): solutions past it would ask for a wildly different stroke for the same force, and
   // jumping between the two branches from one update to the next unsettles the vehicle.
@@ -196,7 +278,7 @@ double PaddleForceMap::peak_amplitude(double forward_speed) const {
   double best = -1e300, peak = amplitude_max_;
   for (int k = 0; k <= n; ++k) {
     const double A = amplitude_min_ + (amplitude_max_ - amplitude_min_) * k / n;
-    const double thrust = mean_force(A, 0.5 * floquet::pi, forward_speed)[0];
+    const double thrust = slice(A, 0.5 * floquet::pi)[0];
     if (thrust > best) best = thrust, peak = A;
   }
   return peak;
@@ -212,8 +294,13 @@ PaddleForceSolution PaddleForceMap::solve(const Eigen::Vector2d& force,
   // nearest the preferred amplitude A0 wins, which is (2.30) at the fixed period; else the closest
   // force.
   const double axial = std::atan2(force[0], force[1]);
-  const double ceiling = peak_amplitude(forward_speed);
+  const SpeedSlice at_speed = slice(forward_speed);
+  const double ceiling = peak_amplitude(at_speed);
   const int scan_offsets = 180;
+  std::vector<Stencil> scan(scan_offsets);
+  for (int j = 0; j < scan_offsets; ++j)
+    scan[j] = at_speed.offset_stencil(2.0 * floquet::pi * j / scan_offsets);
+  const Stencil axial_stencil = at_speed.offset_stencil(axial);
   std::vector<PaddleForceSolution> candidates;
   double best_axial = 1e300, a_axial = amplitude_min_;
   for (int k = 0; k < n_amplitude_; ++k) {
@@ -223,16 +310,15 @@ PaddleForceSolution PaddleForceMap::solve(const Eigen::Vector2d& force,
     // (every 2°), and also start from the cruise offset.
     double best = 1e300, l_best = 0.0;
     for (int j = 0; j < scan_offsets; ++j) {
-      const double l = 2.0 * floquet::pi * j / scan_offsets;
-      const double d = (mean_force(A, l, forward_speed) - force).squaredNorm();
-      if (d < best) best = d, l_best = l;
+      const double d = (at_speed.at_node(k, scan[j]) - force).squaredNorm();
+      if (d < best) best = d, l_best = 2.0 * floquet::pi * j / scan_offsets;
     }
-    candidates.push_back(refine(force, forward_speed, A, l_best, ceiling));
-    candidates.push_back(refine(force, forward_speed, A, 0.5 * floquet::pi, ceiling));
-    const double d = (mean_force(A, axial, forward_speed) - force).squaredNorm();
+    candidates.push_back(refine(at_speed, force, A, l_best, ceiling));
+    candidates.push_back(refine(at_speed, force, A, 0.5 * floquet::pi, ceiling));
+    const double d = (at_speed.at_node(k, axial_stencil) - force).squaredNorm();
     if (d < best_axial) best_axial = d, a_axial = A;
   }
-  candidates.push_back(refine(force, forward_speed, a_axial, axial, ceiling));
+  candidates.push_back(refine(at_speed, force, a_axial, axial, ceiling));
   const auto better = [&](const PaddleForceSolution& a, const PaddleForceSolution& b) {
     if (a.reached != b.reached) return a.reached;
     if (!a.reached) return a.residual < b.residual;

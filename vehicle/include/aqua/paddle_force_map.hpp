@@ -72,9 +72,15 @@ class PaddleForceMap {
   int node_count() const { return static_cast<int>(forces_.size()); }
 
  private:
+  // The table interpolated to one forward speed (paddle_force_map.cpp): solve() evaluates the
+  // interpolant thousands of times at one speed, and on the slice each evaluation takes 16
+  // nodes, or 4 at a node amplitude, instead of 64.
+  class SpeedSlice;
+  SpeedSlice slice(double forward_speed) const;
+  double peak_amplitude(const SpeedSlice& slice) const;
   Eigen::Vector2d node(int k_amplitude, int k_offset, int k_speed) const;
-  PaddleForceSolution refine(const Eigen::Vector2d& force, double speed, double amplitude,
-                             double offset, double ceiling) const;
+  PaddleForceSolution refine(const SpeedSlice& slice, const Eigen::Vector2d& force,
+                             double amplitude, double offset, double ceiling) const;
 
   int n_amplitude_ = 0, n_offset_ = 0, n_speed_ = 0;
   double amplitude_min_ = 0.0, amplitude_max_ = 0.0;

@@ -56,6 +56,7 @@ TEST(PaddleForceMap, CrossFlowGivesANormalForceTheAxialFlowModelHasNot) {
 
 TEST(PaddleForceMap, SolveReturnsAnAmplitudeAndOffsetThatGiveTheForce) {
   const aqua::PaddleForceMap& map = shared_map();
+  int total_iterations = 0, solves = 0;
   for (double U : {0.0, 0.3, 0.5})
     for (double A : {0.3, 0.5, 0.8})
       for (double dl : {-0.05, 0.0, 0.03}) {
@@ -63,8 +64,15 @@ TEST(PaddleForceMap, SolveReturnsAnAmplitudeAndOffsetThatGiveTheForce) {
         const aqua::PaddleForceSolution s = map.solve(f, U);
         EXPECT_TRUE(s.reached) << "U " << U << " A " << A << " dl " << dl;
         EXPECT_LT((map.mean_force(s.amplitude, s.offset, U) - f).norm(), 1e-3);
+        // Levenberg–Marquardt with the interpolant's exact Jacobian converges to its 1e-9 N
+        // tolerance on a force in reach (stopping at the 60-iteration cap would leave more).
+        EXPECT_LT(s.residual, 1e-9) << "U " << U << " A " << A << " dl " << dl;
+        total_iterations += s.iterations, ++solves;
         EXPECT_LE(s.amplitude, map.peak_amplitude(U) + 1e-12);
       }
+  // Converging like Gauss–Newton: measured 5.7 iterations on average with the exact Jacobian; a
+  // Jacobian 1.5 times too large in λ takes 14.
+  EXPECT_LT(static_cast<double>(total_iterations) / solves, 8.0);
   EXPECT_THROW(map.solve({std::nan(""), 0.0}, 0.5), floquet::InputError);
 }
 

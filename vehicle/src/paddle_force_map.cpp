@@ -239,7 +239,8 @@ PaddleForceSolution PaddleForceMap::refine(const SpeedSlice& slice, const Eigen:
   Eigen::Matrix2d J;
   Eigen::Vector2d r = slice(amplitude, offset, &J) - force;
   double mu = 1e-3;
-  for (int iteration = 0; iteration < 60 && r.norm() > 1e-9; ++iteration) {
+  int iteration = 0;
+  for (; iteration < 60 && r.norm() > 1e-9; ++iteration) {
     const Eigen::Matrix2d N = J.transpose() * J;
     const Eigen::Vector2d step =
         -(N + mu * Eigen::Matrix2d(N.diagonal().asDiagonal()) + 1e-12 * Eigen::Matrix2d::Identity())
@@ -261,6 +262,7 @@ PaddleForceSolution PaddleForceMap::refine(const SpeedSlice& slice, const Eigen:
   s.offset = wrapped(offset);
   s.achieved = r + force;
   s.residual = r.norm();
+  s.iterations = iteration;
   // Within the table's own accuracy (~1e-2 N between nodes, measured): closer is not more real.
   s.reached = s.residual <= 1e-3 * (1.0 + force.norm());
   return s;

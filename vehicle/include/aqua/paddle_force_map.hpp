@@ -44,6 +44,7 @@ struct PaddleForceSolution {
   Eigen::Vector2d achieved = Eigen::Vector2d::Zero();  // F(A, λ, U) (N)
   double residual = 0.0;                               // ‖achieved − requested‖ (N)
   bool reached = false;  // residual within 1e-3 (1 + ‖request‖) N; else the closest force
+  int iterations = 0;    // Levenberg–Marquardt steps from this solution's start (accepted or not)
 };
 
 class PaddleForceMap {

@@ -128,6 +128,26 @@ TEST(UturnOptimizer, FailedFlightsArePenalisedAndOtherErrorsReachTheCaller) {
   EXPECT_EQ(calls.load(), 17);
 }
 
+// Stalls count only once a design has settled: a cost that is a penalty everywhere runs to
+// max_generations, while a settled constant stops after stall_generations.
+TEST(UturnOptimizer, StallsCountOnlyOnceADesignHasSettled) {
+  aqua::UturnOptimizationOptions o;
+  o.max_generations = 12;
+  o.stall_generations = 3;
+  o.refine_evaluations = 0;
+  const auto unsettled = [](const UturnDesign& d) { return 1000.5 + 0.0 * d.radius; };
+  EXPECT_EQ(aqua::optimize_uturn(6.0, unsettled, o).generations, 12);
+  const auto settled = [](const UturnDesign& d) { return 20.0 + 0.0 * d.radius; };
+  EXPECT_EQ(aqua::optimize_uturn(6.0, settled, o).generations, 3);
+  // Settled only at R < 1 m (one in six of the range): the search goes on until it finds one,
+  // then stops 3 generations later.
+  const auto narrow = [](const UturnDesign& d) { return d.radius < 1.0 ? 20.0 : 1000.5; };
+  const aqua::UturnOptimum found = aqua::optimize_uturn(6.0, narrow, o);
+  EXPECT_EQ(found.cost, 20.0);
+  EXPECT_LT(found.design.radius, 1.0);
+  EXPECT_LE(found.generations, 12);
+}
+
 TEST(UturnOptimizer, UnsettledRunsCostMoreThanAnySettledOne) {
   aqua::UturnSettling settled;
   settled.reached = true;

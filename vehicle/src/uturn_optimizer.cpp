@@ -41,7 +41,7 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
 
 double uturn_cost(const UturnSettling& settling) {
   if (settling.settling_time) return *settling.settling_time;
-  return settling.reached ? 1000.0 + std::abs(settling.lateral_error) : 2000.0;
+  return settling.reached ? uturn_unsettled_cost + std::abs(settling.lateral_error) : 2000.0;
 }
 
 bool UturnOptimizationOptions::is_valid(std::string* why) const {
@@ -265,7 +265,9 @@ UturnOptimum optimize_uturn(double distance, const UturnCost& cost,
   while (out.generations < options.max_generations && stall < options.stall_generations) {
     pop = method.evolve(std::move(pop), ++out.generations);
     const double now = pop.champion_f()[0];
-    stall = now < best - options.improvement ? 0 : stall + 1;
+    // While no design has settled the best is a penalty: keep searching (up to max_generations).
+    const bool settled = std::min(best, now) < uturn_unsettled_cost;
+    stall = !settled || now < best - options.improvement ? 0 : stall + 1;
     best = std::min(best, now);
     if (options.progress)
       options.progress("generation " + std::to_string(out.generations) + ": best " +
@@ -279,7 +281,7 @@ UturnOptimum optimize_uturn(double distance, const UturnCost& cost,
   out.design = space->design(x);
   out.cost = fx;
   out.evaluations = space->evaluations.load();
-  if (fx >= 1000.0)
+  if (fx >= uturn_unsettled_cost)
     out.warn("no design settled within the run (best cost " + std::to_string(fx) + ")");
   return out;
 }

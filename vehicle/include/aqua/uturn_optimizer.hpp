@@ -12,7 +12,9 @@
 // - "pso" (the default): pagmo's generational particle swarm (pso_gen) on the same population,
 //   its evaluations in parallel through pagmo's thread_bfe.
 // Both stop after `stall_generations` without improvement of the best (the thesis's 10) or at
-// `max_generations`. Seeded: the same seed gives the same optimum for any thread count.
+// `max_generations`; generations count as stalls only once a design has settled (before that,
+// the best is a penalty, and on the narrow turns a settled design is a small target). Seeded: the
+// same seed gives the same optimum for any thread count.
 //
 //   const UturnCost cost = [&](const UturnDesign& d) { return uturn_cost(fly_uturn(..., d)); };
 //   UturnOptimum best = optimize_uturn(10.0, cost, {});   // R_in only, u 0.5, φ 0
@@ -72,6 +74,9 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
 // whose flight throws floquet::NumericalError.)
 double uturn_cost(const UturnSettling& settling);
 
+// Costs from this one up are penalties of unsettled runs (uturn_cost).
+inline constexpr double uturn_unsettled_cost = 1000.0;
+
 // Must be thread-safe. A floquet::NumericalError it throws costs 3000; any other exception ends
 // the optimization and reaches the caller.
 using UturnCost = std::function<double(const UturnDesign&)>;
@@ -85,7 +90,7 @@ struct UturnOptimizationOptions {
   unsigned seed = 1;
   int population = 0;  // 0: the thesis's, 8 for one variable and 12 for several
   int max_generations = 40;
-  int stall_generations = 10;
+  int stall_generations = 10;   // counted from the first settled design
   double improvement = 0.01;    // (s): a generation whose best gains less counts as a stall
   int refine_evaluations = 20;  // of COBYLA from the best; 0: no refinement
   int threads = 2;              // for "pso"'s evaluations

@@ -129,7 +129,15 @@ def check_uturn_plots(folder):
     text = os.path.join(bad, "text.csv")
     with open(text, "w") as f:
         f.write("label,distance,radius,X,Y\noptimum,4,one,0,0\n")
+    short = os.path.join(bad, "short.csv")
+    with open(short, "w") as f:
+        f.write("label,distance,radius,X,Y\noptimum,4,1,0\n")
+    binary = os.path.join(bad, "binary.csv")
+    with open(binary, "wb") as f:
+        f.write(b"label,distance\n\xff\xfe\x00\x81\n")
     out_bad = os.path.join(bad, "x.png")
+    check_fails("uturn: short row", bad, "plot_uturn.py", short, out_bad)
+    check_fails("uturn: binary file", bad, "plot_uturn.py", binary, out_bad)
     check_fails("uturn: missing file", bad, "plot_uturn.py", os.path.join(bad, "none.csv"),
                 out_bad)
     check_fails("uturn: missing column", bad, "plot_uturn.py", no_y, out_bad)

@@ -21,13 +21,12 @@ their `stability`.
 Exit codes: 0 ok, 2 bad input (missing file, wrong columns, not a grid), 3 matplotlib missing,
 1 other failures; one line on stderr. The PNG is written atomically.
 """
-import csv
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import ArgumentParser, InputError, import_pyplot, run, save_atomically, check_output_path  # noqa: E402
+from plot_common import ArgumentParser, InputError, import_pyplot, read_csv_rows, run, save_atomically, check_output_path  # noqa: E402
 
 RESULT_COLUMNS = ["max_real_exponent", "spectral_radius", "stability", "steps", "error_estimate"]
 VERDICTS = ("stable", "marginal", "unstable")
@@ -35,15 +34,7 @@ VERDICTS = ("stable", "marginal", "unstable")
 
 def read_chart(path):
     """(parameter names, parameter columns as lists of floats, max_real_exponent, stability)."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        raise InputError(f"{path}: cannot read: {e.strerror}")
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a text file")
-    if not rows:
-        raise InputError(f"{path}: empty file (expected a header line)")
+    rows = read_csv_rows(path, "a header line")
     header = [c.strip() for c in rows[0]]
     if "max_real_exponent" not in header:
         raise InputError(f"{path}:1: no column max_real_exponent (header: {','.join(header)})")

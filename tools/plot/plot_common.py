@@ -1,10 +1,12 @@
-"""Shared pieces of the plot scripts: one-line failures and the atomic PNG write.
+"""Shared pieces of the plot scripts: one-line failures, reading a CSV file and the atomic PNG
+write.
 
 Exit codes (the same convention as the floquet programs): 2 bad input or usage (a missing or
 malformed input file, an output folder that does not exist), 3 matplotlib is not installed
 (Debian package python3-matplotlib), 1 any other failure. Every failure is one line on stderr.
 """
 import argparse
+import csv
 import os
 import sys
 import tempfile
@@ -45,6 +47,21 @@ def import_pyplot():
         fail(f"matplotlib is not installed (Debian package python3-matplotlib): {e}",
              EXIT_NO_MATPLOTLIB)
     return plt
+
+
+def read_csv_rows(path, expected):
+    """The rows of the CSV file `path` as lists of strings, the header first; an unreadable,
+    binary or empty file is an InputError naming the file (`expected` says what it should hold)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror}")
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a text file")
+    if not rows:
+        raise InputError(f"{path}: empty file (expected {expected})")
+    return rows
 
 
 def check_output_path(path):

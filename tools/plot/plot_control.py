@@ -17,13 +17,12 @@ drives the tracked variable (f_X for u or X, f_K for phi or p, ...).
 Exit codes: 0 ok, 2 bad input (missing file, missing column, not a number), 3 matplotlib missing,
 1 other failures; one line on stderr. The PNG is written atomically.
 """
-import csv
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import ArgumentParser, InputError, import_pyplot, run, save_atomically, check_output_path  # noqa: E402
+from plot_common import ArgumentParser, InputError, import_pyplot, read_csv_rows, run, save_atomically, check_output_path  # noqa: E402
 
 # The tracked state column -> (its reference column, the force column driving it, unit).
 TRACKED = {
@@ -39,15 +38,7 @@ MOMENTS = ["f_K", "f_M", "f_N"]
 
 def read_run(path, needed):
     """The columns `needed` of a run CSV as lists of floats."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        raise InputError(f"{path}: cannot read: {e.strerror}")
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a text file")
-    if not rows:
-        raise InputError(f"{path}: empty file (expected a header line)")
+    rows = read_csv_rows(path, "a header line")
     header = [c.strip() for c in rows[0]]
     missing = [c for c in needed if c not in header]
     if missing:

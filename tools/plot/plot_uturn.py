@@ -10,31 +10,30 @@ PATHS.csv: columns label (optimum or semicircle), distance, radius, X, Y (m), on
 Exit codes: 0 ok, 2 bad input (missing file, missing column, not a number), 3 matplotlib missing,
 1 other failures; one line on stderr. The PNG is written atomically.
 """
-import csv
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import ArgumentParser, InputError, import_pyplot, run, save_atomically, check_output_path  # noqa: E402
+from plot_common import ArgumentParser, InputError, import_pyplot, read_csv_rows, run, save_atomically, check_output_path  # noqa: E402
 
 COLUMNS = ("label", "distance", "radius", "X", "Y")
 
 
 def read_paths(path):
     """{(distance, label): (radius, [X], [Y])} in file order."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        raise InputError(f"{path}: cannot read: {e.strerror}")
-    if not rows:
-        raise InputError(f"{path}: no rows (expected the columns {', '.join(COLUMNS)})")
-    missing = [c for c in COLUMNS if c not in rows[0]]
+    table = read_csv_rows(path, f"a header line with the columns {', '.join(COLUMNS)}")
+    header = [c.strip() for c in table[0]]
+    missing = [c for c in COLUMNS if c not in header]
     if missing:
-        raise InputError(f"{path}: missing column {missing[0]}")
+        raise InputError(f"{path}:1: missing column {missing[0]}")
+    if len(table) < 2:
+        raise InputError(f"{path}: no rows after the header")
     paths = {}
-    for line, row in enumerate(rows, start=2):
+    for line, values in enumerate(table[1:], start=2):
+        if len(values) != len(header):
+            raise InputError(f"{path}:{line}: expected {len(header)} values, got {len(values)}")
+        row = dict(zip(header, values))
         try:
             d, r, x, y = (float(row[c]) for c in ("distance", "radius", "X", "Y"))
         except (TypeError, ValueError):

@@ -546,7 +546,7 @@ TEST(AquaCli, UturnOptimizesWritesTheTableAndPlotsThePaths) {
                     plot = (folder.path() / "paths.png").string();
   const CliRun r =
       aqua_cli({"uturn", "--distance", "3", "--max-generations", "1", "--refine-evaluations", "0",
-                "--json", "--out", table, "--plot", plot});
+                "--restarts", "0", "--json", "--out", table, "--plot", plot});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* key : {"settling_time", "semicircle_settling_time", "radius", "speed", "bank",
                           "evaluations", "wall_time", "minimum_time"}) {
@@ -587,6 +587,7 @@ TEST(AquaCli, UturnRejectsBadInputWithOneLineAndNoFiles) {
       {{"--distances", "1:x"}, "--distances"},
       {{"--distance", "3", "--algorithm", "ga"}, "--algorithm"},
       {{"--distance", "3", "--threads", "0"}, "--threads"},
+      {{"--distance", "3", "--restarts", "-1"}, "--restarts"},
       {{"--distance", "3", "--controller", "lqr"}, "--controller"},
   };
   for (const auto& [extra, option] : cases) {

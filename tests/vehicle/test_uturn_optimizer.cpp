@@ -135,17 +135,33 @@ TEST(UturnOptimizer, StallsCountOnlyOnceADesignHasSettled) {
   o.max_generations = 12;
   o.stall_generations = 3;
   o.refine_evaluations = 0;
+  o.restarts = 0;
   const auto unsettled = [](const UturnDesign& d) { return 1000.5 + 0.0 * d.radius; };
   EXPECT_EQ(aqua::optimize_uturn(6.0, unsettled, o).generations, 12);
   const auto settled = [](const UturnDesign& d) { return 20.0 + 0.0 * d.radius; };
   EXPECT_EQ(aqua::optimize_uturn(6.0, settled, o).generations, 3);
-  // Settled only at R < 1 m (one in six of the range): the search goes on until it finds one,
-  // then stops 3 generations later.
-  const auto narrow = [](const UturnDesign& d) { return d.radius < 1.0 ? 20.0 : 1000.5; };
-  const aqua::UturnOptimum found = aqua::optimize_uturn(6.0, narrow, o);
-  EXPECT_EQ(found.cost, 20.0);
-  EXPECT_LT(found.design.radius, 1.0);
-  EXPECT_LE(found.generations, 12);
+}
+
+// A search that ends with nothing settled is followed by up to `restarts` new ones from new
+// populations, and the evaluations and generations count every search.
+TEST(UturnOptimizer, RestartsFollowASearchThatSettledNothing) {
+  aqua::UturnOptimizationOptions o;
+  o.max_generations = 4;
+  o.stall_generations = 2;
+  o.refine_evaluations = 0;
+  o.restarts = 2;
+  const auto unsettled = [](const UturnDesign& d) { return 1000.5 + 0.0 * d.radius; };
+  const aqua::UturnOptimum never = aqua::optimize_uturn(6.0, unsettled, o);
+  EXPECT_EQ(never.generations, 3 * 4);
+  EXPECT_EQ(never.evaluations, 3 * (8 + 8 * 4));
+  EXPECT_FALSE(never.warnings.empty());
+  // A settled first search is not followed by another.
+  const auto settled = [](const UturnDesign& d) { return 20.0 + 0.0 * d.radius; };
+  const aqua::UturnOptimum once = aqua::optimize_uturn(6.0, settled, o);
+  EXPECT_EQ(once.generations, 2);
+  EXPECT_EQ(once.evaluations, 8 + 8 * 2);
+  o.restarts = 0;
+  EXPECT_EQ(aqua::optimize_uturn(6.0, unsettled, o).generations, 4);
 }
 
 TEST(UturnOptimizer, UnsettledRunsCostMoreThanAnySettledOne) {

@@ -96,7 +96,7 @@ void check_optimization(UturnArguments& a) {
     std::replace(option.begin(), option.end(), '_', '-');
     if (option == "--variables" || option == "--algorithm" || option == "--threads" ||
         option == "--max-generations" || option == "--stall-generations" ||
-        option == "--refine-evaluations")
+        option == "--refine-evaluations" || option == "--restarts")
       throw floquet::InputError("", option, why.substr(colon + 2));
     throw floquet::InputError("", "uturn optimization", why);
   }
@@ -302,6 +302,10 @@ Action add_uturn_command(CLI::App& app) {
   command
       ->add_option("--refine-evaluations", a.optimization.refine_evaluations,
                    "COBYLA evaluations from the best (0: none)")
+      ->capture_default_str();
+  command
+      ->add_option("--restarts", a.optimization.restarts,
+                   "new searches (seed moved on) while no design has settled")
       ->capture_default_str();
   command->add_option("--out", a.out, "the table as CSV");
   command->add_flag("--json", a.json, "machine-readable result on standard output");

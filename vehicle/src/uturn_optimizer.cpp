@@ -56,6 +56,7 @@ bool UturnOptimizationOptions::is_valid(std::string* why) const {
   check.require(stall_generations >= 1, "stall_generations", "must be >= 1");
   check.require(std::isfinite(improvement) && improvement >= 0.0, "improvement", "must be >= 0 s");
   check.require(refine_evaluations >= 0, "refine_evaluations", "must be >= 0");
+  check.require(restarts >= 0 && restarts <= 100, "restarts", "must be in [0, 100]");
   check.require(threads >= 1 && threads <= 256, "threads", "must be in [1, 256]");
   return check.ok();
 }
@@ -241,6 +242,39 @@ std::pair<std::vector<double>, double> refine(const SearchSpace& space, std::vec
   return {x, fx};
 }
 
+struct PopulationSearch {
+  pagmo::vector_double x;  // the best design found
+  double cost = 0.0;
+  int generations = 0;
+};
+
+// One population search from run.seed, generation by generation until `stall_generations`
+// without improvement (counted from the first settled design) or `max_generations`.
+PopulationSearch search_population(const pagmo::problem& problem, const SearchSpace& space,
+                                   const UturnOptimizationOptions& run, int size,
+                                   const std::string& tag) {
+  pagmo::population pop = initial_population(problem, size, run.seed, run.threads);
+  PopulationMethod method(run, problem.get_nx());
+  PopulationSearch out;
+  double best = pop.champion_f()[0];
+  int stall = 0;
+  while (out.generations < run.max_generations && stall < run.stall_generations) {
+    pop = method.evolve(std::move(pop), ++out.generations);
+    const double now = pop.champion_f()[0];
+    // While no design has settled the best is a penalty: keep searching (up to max_generations).
+    const bool settled = std::min(best, now) < uturn_unsettled_cost;
+    stall = !settled || now < best - run.improvement ? 0 : stall + 1;
+    best = std::min(best, now);
+    if (run.progress)
+      run.progress(tag + "generation " + std::to_string(out.generations) + ": best " +
+                   std::to_string(best) + " (" + describe(space.design(pop.champion_x())) + "), " +
+                   std::to_string(space.evaluations.load()) + " evaluations");
+  }
+  out.x = pop.champion_x();
+  out.cost = best;
+  return out;
+}
+
 }  // namespace
 
 UturnOptimum optimize_uturn(double distance, const UturnCost& cost,
@@ -257,25 +291,21 @@ UturnOptimum optimize_uturn(double distance, const UturnCost& cost,
   const std::size_t dim = problem.get_nx();
   const int size = options.population > 0 ? options.population : (dim == 1 ? 8 : 12);
 
-  pagmo::population pop = initial_population(problem, size, options.seed, options.threads);
-  PopulationMethod method(options, dim);
   UturnOptimum out;
-  double best = pop.champion_f()[0];
-  int stall = 0;
-  while (out.generations < options.max_generations && stall < options.stall_generations) {
-    pop = method.evolve(std::move(pop), ++out.generations);
-    const double now = pop.champion_f()[0];
-    // While no design has settled the best is a penalty: keep searching (up to max_generations).
-    const bool settled = std::min(best, now) < uturn_unsettled_cost;
-    stall = !settled || now < best - options.improvement ? 0 : stall + 1;
-    best = std::min(best, now);
-    if (options.progress)
-      options.progress("generation " + std::to_string(out.generations) + ": best " +
-                       std::to_string(best) + " (" + describe(space->design(pop.champion_x())) +
-                       "), " + std::to_string(space->evaluations.load()) + " evaluations");
+  pagmo::vector_double x;
+  double best = HUGE_VAL;
+  for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+    // A restart (only when nothing settled) starts from a new population and a new seed.
+    UturnOptimizationOptions run = options;
+    run.seed = options.seed + static_cast<unsigned>(attempt) * 1000003u;
+    const std::string tag = attempt == 0 ? "" : "restart " + std::to_string(attempt) + ": ";
+    const PopulationSearch found = search_population(problem, *space, run, size, tag);
+    out.generations += found.generations;
+    if (found.cost < best) best = found.cost, x = found.x;
+    if (best < uturn_unsettled_cost) break;
   }
   out.population_best = best;
-  auto [x, fx] = std::pair{pop.champion_x(), best};
+  double fx = best;
   if (options.refine_evaluations > 0)
     std::tie(x, fx) = refine(*space, x, fx, options.refine_evaluations, out.refinement_evaluations);
   out.design = space->design(x);

@@ -93,7 +93,10 @@ struct UturnOptimizationOptions {
   int stall_generations = 10;   // counted from the first settled design
   double improvement = 0.01;    // (s): a generation whose best gains less counts as a stall
   int refine_evaluations = 20;  // of COBYLA from the best; 0: no refinement
-  int threads = 2;              // for "pso"'s evaluations
+  // When no design has settled by the end of a search, search again from a new population (the
+  // seed moved on), up to this many times; the best over all the searches is refined.
+  int restarts = 1;
+  int threads = 2;                                   // for "pso"'s evaluations
   std::function<void(const std::string&)> progress;  // a line per generation; may be empty
   bool is_valid(std::string* why) const;             // false with "field: reason" in *why
 };
@@ -102,7 +105,7 @@ struct UturnOptimum : floquet::Outcome {
   UturnDesign design;  // the best found (within the bounds of (5.3))
   double cost = 0.0;   // its uturn_cost (the settling time when below 1000)
   int evaluations = 0;
-  int generations = 0;
+  int generations = 0;  // over all the searches
   int refinement_evaluations = 0;
   double population_best = 0.0;  // the best cost before the refinement
 };

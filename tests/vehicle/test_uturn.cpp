@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aqua/uturn.hpp"
+#include "aqua/uturn_optimizer.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
 
@@ -161,6 +162,35 @@ TEST(Uturn, SettlingTimeIsWhereTheRmsBackFromXMinus5ReachesTheLimit) {
   EXPECT_TRUE(off.reached);
   EXPECT_FALSE(off.settling_time.has_value());
   EXPECT_NEAR(off.final_rms, 2.0 * limit, 1e-12);
+  EXPECT_NEAR(off.hold_rms, 2.0 * limit, 1e-12);
+}
+
+// Crossing the far line at N₅: e = v (t5 − t) is within the limit at N₅, and the RMS back from
+// N₅ reaches it after √3 limit / v seconds; that is settled only when it is at least
+// minimum_hold (2 s) before N₅. The RMS over the last 2 s is 2 v / √3.
+TEST(Uturn, CrossingTheLineAtXMinus5IsSettledOnlyIfItHeldMinimumHold) {
+  const double D = 2.0, limit = 0.015 * D, t5 = 10.0, start = 1.0;
+  for (const double v : {0.2, 0.02, 0.01}) {
+    const aqua::UturnSettling crossing =
+        aqua::uturn_settling(synthetic(D, [&](double t) { return v * (t5 - t); }), D, start);
+    const double held = std::sqrt(3.0) * limit / v;
+    EXPECT_TRUE(crossing.reached);
+    EXPECT_NEAR(crossing.lateral_error, 0.0, 1e-12);
+    EXPECT_NEAR(crossing.hold_rms, 2.0 * v / std::sqrt(3.0), 1e-9) << v;
+    EXPECT_EQ(crossing.settling_time.has_value(), held >= 2.0) << v;
+    if (crossing.settling_time) {
+      EXPECT_NEAR(*crossing.settling_time, t5 - held - start, 1e-6) << v;
+    } else {
+      EXPECT_NEAR(aqua::uturn_cost(crossing), 1000.0 + crossing.hold_rms, 1e-12) << v;
+    }
+  }
+  // minimum_hold 0 is the thesis's criterion: the steep crossing is settled 0.26 s before N₅.
+  aqua::UturnSettlingOptions thesis;
+  thesis.minimum_hold = 0.0;
+  const aqua::UturnSettling steep = aqua::uturn_settling(
+      synthetic(D, [&](double t) { return 0.2 * (t5 - t); }), D, start, thesis);
+  ASSERT_TRUE(steep.settling_time.has_value());
+  EXPECT_NEAR(*steep.settling_time, t5 - std::sqrt(3.0) * limit / 0.2 - start, 1e-6);
 }
 
 }  // namespace

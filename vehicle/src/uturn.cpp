@@ -186,6 +186,23 @@ double squared_error_integral(double e0, double e1, double dt) {
   return dt * (e0 * e0 + e0 * e1 + e1 * e1) / 3.0;
 }
 
+// The RMS of the linear interpolant of error(k) over [from, t(n5)].
+template <class Error>
+double trailing_rms(const std::vector<TrajectorySample>& samples, std::size_t n5, double from,
+                    const Error& error) {
+  const double t5 = samples[n5].t;
+  if (t5 - from <= 0.0) return std::abs(error(n5));
+  double integral = 0.0;
+  for (std::size_t k = n5; k > 0 && samples[k].t > from; --k) {
+    const double ta = samples[k - 1].t, tb = samples[k].t;
+    double ea = error(k - 1);
+    const double start = std::max(ta, from);
+    if (start > ta) ea += (start - ta) / (tb - ta) * (error(k) - ea);
+    integral += squared_error_integral(ea, error(k), tb - start);
+  }
+  return std::sqrt(integral / (t5 - from));
+}
+
 }  // namespace
 
 UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, double distance,
@@ -233,8 +250,10 @@ UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, doubl
   for (std::size_t k = n5; k > 0 && samples[k - 1].t >= turn_start; --k)
     whole += squared_error_integral(error(k - 1), error(k), samples[k].t - samples[k - 1].t);
   out.final_rms = std::sqrt(whole / std::max(t5 - turn_start, 1e-300));
+  out.hold_rms = trailing_rms(samples, n5, std::max(t5 - options.minimum_hold, turn_start), error);
   // Never above the limit back to the turn's start: settled from the start.
-  if (settled_at_n5) out.settling_time = (settled ? *settled : turn_start) - turn_start;
+  const double since = settled ? *settled : turn_start;
+  if (settled_at_n5 && t5 - since >= options.minimum_hold) out.settling_time = since - turn_start;
   return out;
 }
 

@@ -41,7 +41,9 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
 
 double uturn_cost(const UturnSettling& settling) {
   if (settling.settling_time) return *settling.settling_time;
-  return settling.reached ? uturn_unsettled_cost + std::abs(settling.lateral_error) : 2000.0;
+  return settling.reached
+             ? uturn_unsettled_cost + std::max(std::abs(settling.lateral_error), settling.hold_rms)
+             : 2000.0;
 }
 
 bool UturnOptimizationOptions::is_valid(std::string* why) const {

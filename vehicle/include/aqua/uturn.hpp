@@ -81,15 +81,22 @@ UturnManeuver make_uturn_maneuver(const UturnDesign& design, const UturnOptions&
 struct UturnSettlingOptions {
   double fraction = 0.015;  // of D (the thesis's 1.5 %)
   double x_settled = -5.0;  // x at N₅ (m)
+  // A departure: the run counts as settled only if it was settled at least this long before
+  // N₅, i.e. the RMS over the last `minimum_hold` seconds is within the limit. Without it a
+  // vehicle that crosses the far line at x = −5 m at a steep angle is "settled" just before N₅
+  // (the RMS over a short enough window tends to |y − D| at N₅). (s), >= 0
+  double minimum_hold = 2.0;
 };
 struct UturnSettling {
   // (s) from the turn's start; nullopt when x_settled is never reached, or when it is reached
-  // with |y − D| above the limit (the RMS over a window ending at N₅ tends to |y − D| at N₅).
+  // with |y − D| above the limit (the RMS over a window ending at N₅ tends to |y − D| at N₅),
+  // or settled less than minimum_hold before N₅.
   std::optional<double> settling_time;
   bool reached = false;            // x_settled reached on the far side
   double time_at_x_settled = 0.0;  // t(N₅) (s), when reached
   double lateral_error = 0.0;      // y − D at N₅ (m), when reached
-  double final_rms = 0.0;          // the RMS of y − D over the whole [turn_start, t(N₅)]
+  double hold_rms = 0.0;  // the RMS of y − D over [t(N₅) − minimum_hold, t(N₅)] (m), when reached
+  double final_rms = 0.0;  // the RMS of y − D over the whole [turn_start, t(N₅)]
 };
 UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, double distance,
                              double turn_start, const UturnSettlingOptions& options = {});

@@ -69,9 +69,10 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
                       const UturnFlightOptions& options = {});
 
 // The cost the optimizer minimises: the settling time (s) when settled; otherwise a penalty
-// above any settling time, ordered by how far the run got: 1000 + |y − D| at x = −5 m when it
-// got there off the line, 2000 when it never got there. (optimize_uturn gives 3000 to a design
-// whose flight throws floquet::NumericalError.)
+// above any settling time, ordered by how far the run got: 1000 + the larger of |y − D| at
+// x = −5 m and the RMS of y − D over the last minimum_hold seconds when it got there unsettled,
+// 2000 when it never got there. (optimize_uturn gives 3000 to a design whose flight throws
+// floquet::NumericalError.)
 double uturn_cost(const UturnSettling& settling);
 
 // Costs from this one up are penalties of unsettled runs (uturn_cost).

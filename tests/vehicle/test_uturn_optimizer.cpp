@@ -128,40 +128,46 @@ TEST(UturnOptimizer, FailedFlightsArePenalisedAndOtherErrorsReachTheCaller) {
   EXPECT_EQ(calls.load(), 17);
 }
 
+// Constant costs: nothing ever settles, or everything settles alike.
+double never_settles(const UturnDesign&) {
+  return 1000.5;
+}
+double always_settles(const UturnDesign&) {
+  return 20.0;
+}
+
+aqua::UturnOptimizationOptions short_search(int max_generations, int stall_generations,
+                                            int restarts) {
+  aqua::UturnOptimizationOptions o;
+  o.max_generations = max_generations;
+  o.stall_generations = stall_generations;
+  o.refine_evaluations = 0;
+  o.restarts = restarts;
+  return o;
+}
+
 // Stalls count only once a design has settled: a cost that is a penalty everywhere runs to
 // max_generations, while a settled constant stops after stall_generations.
 TEST(UturnOptimizer, StallsCountOnlyOnceADesignHasSettled) {
-  aqua::UturnOptimizationOptions o;
-  o.max_generations = 12;
-  o.stall_generations = 3;
-  o.refine_evaluations = 0;
-  o.restarts = 0;
-  const auto unsettled = [](const UturnDesign& d) { return 1000.5 + 0.0 * d.radius; };
-  EXPECT_EQ(aqua::optimize_uturn(6.0, unsettled, o).generations, 12);
-  const auto settled = [](const UturnDesign& d) { return 20.0 + 0.0 * d.radius; };
-  EXPECT_EQ(aqua::optimize_uturn(6.0, settled, o).generations, 3);
+  const aqua::UturnOptimizationOptions o = short_search(12, 3, 0);
+  EXPECT_EQ(aqua::optimize_uturn(6.0, never_settles, o).generations, 12);
+  EXPECT_EQ(aqua::optimize_uturn(6.0, always_settles, o).generations, 3);
 }
 
 // A search that ends with nothing settled is followed by up to `restarts` new ones from new
 // populations, and the evaluations and generations count every search.
 TEST(UturnOptimizer, RestartsFollowASearchThatSettledNothing) {
-  aqua::UturnOptimizationOptions o;
-  o.max_generations = 4;
-  o.stall_generations = 2;
-  o.refine_evaluations = 0;
-  o.restarts = 2;
-  const auto unsettled = [](const UturnDesign& d) { return 1000.5 + 0.0 * d.radius; };
-  const aqua::UturnOptimum never = aqua::optimize_uturn(6.0, unsettled, o);
+  aqua::UturnOptimizationOptions o = short_search(4, 2, 2);
+  const aqua::UturnOptimum never = aqua::optimize_uturn(6.0, never_settles, o);
   EXPECT_EQ(never.generations, 3 * 4);
   EXPECT_EQ(never.evaluations, 3 * (8 + 8 * 4));
   EXPECT_FALSE(never.warnings.empty());
   // A settled first search is not followed by another.
-  const auto settled = [](const UturnDesign& d) { return 20.0 + 0.0 * d.radius; };
-  const aqua::UturnOptimum once = aqua::optimize_uturn(6.0, settled, o);
+  const aqua::UturnOptimum once = aqua::optimize_uturn(6.0, always_settles, o);
   EXPECT_EQ(once.generations, 2);
   EXPECT_EQ(once.evaluations, 8 + 8 * 2);
   o.restarts = 0;
-  EXPECT_EQ(aqua::optimize_uturn(6.0, unsettled, o).generations, 4);
+  EXPECT_EQ(aqua::optimize_uturn(6.0, never_settles, o).generations, 4);
 }
 
 TEST(UturnOptimizer, UnsettledRunsCostMoreThanAnySettledOne) {

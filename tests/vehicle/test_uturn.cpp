@@ -191,6 +191,10 @@ TEST(Uturn, CrossingTheLineAtXMinus5IsSettledOnlyIfItHeldMinimumHold) {
       synthetic(D, [&](double t) { return 0.2 * (t5 - t); }), D, start, thesis);
   ASSERT_TRUE(steep.settling_time.has_value());
   EXPECT_NEAR(*steep.settling_time, t5 - std::sqrt(3.0) * limit / 0.2 - start, 1e-6);
+  aqua::UturnSettlingOptions negative;
+  negative.minimum_hold = -1.0;
+  EXPECT_THROW(aqua::uturn_settling(synthetic(D, [](double) { return 0.0; }), D, start, negative),
+               floquet::InputError);
 }
 
 }  // namespace

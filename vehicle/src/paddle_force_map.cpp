@@ -66,12 +66,18 @@ Stencil clamped_stencil(double s, int n) {
   if (!clamped) st.slope = catmull_rom_slope(s - i);
   for (int k = 0; k < 4; ++k)
     st.node[k] = i - 1 + k;
-  const bool low = st.node[0]<0, high = st.node[3]> n - 1;
+  const bool low = i == 0;       // node i − 1 would be −1
+  const bool high = i + 2 == n;  // node i + 2 would be n
   fold_ends(st.weight, low, high);
   fold_ends(st.slope, low, high);
   if (low) st.node[0] = st.node[1];
   if (high) st.node[3] = st.node[2];
   return st;
+}
+
+// The stencil of x on a table of n nodes spread evenly over [lo, hi], x clamped to it.
+Stencil table_stencil(double x, double lo, double hi, int n) {
+  return clamped_stencil((x - lo) / (hi - lo) * (n - 1), n);
 }
 
 Stencil periodic_stencil(double s, int n) {
@@ -148,12 +154,9 @@ Eigen::Vector2d PaddleForceMap::node(int k_amplitude, int k_offset, int k_speed)
 
 Eigen::Vector2d PaddleForceMap::mean_force(double amplitude, double offset,
                                            double forward_speed) const {
-  const Stencil a = clamped_stencil(
-      (amplitude - amplitude_min_) / (amplitude_max_ - amplitude_min_) * (n_amplitude_ - 1),
-      n_amplitude_);
+  const Stencil a = table_stencil(amplitude, amplitude_min_, amplitude_max_, n_amplitude_);
   const Stencil o = periodic_stencil(offset / (2.0 * floquet::pi) * n_offset_, n_offset_);
-  const Stencil u = clamped_stencil(
-      (forward_speed - speed_min_) / (speed_max_ - speed_min_) * (n_speed_ - 1), n_speed_);
+  const Stencil u = table_stencil(forward_speed, speed_min_, speed_max_, n_speed_);
   Eigen::Vector2d f = Eigen::Vector2d::Zero();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
@@ -171,9 +174,7 @@ class PaddleForceMap::SpeedSlice {
  public:
   SpeedSlice(const PaddleForceMap& map, double forward_speed)
       : map_(map), forces_(static_cast<std::size_t>(map.n_amplitude_) * map.n_offset_) {
-    const Stencil u = clamped_stencil(
-        (forward_speed - map.speed_min_) / (map.speed_max_ - map.speed_min_) * (map.n_speed_ - 1),
-        map.n_speed_);
+    const Stencil u = table_stencil(forward_speed, map.speed_min_, map.speed_max_, map.n_speed_);
     for (int k_o = 0; k_o < map.n_offset_; ++k_o)
       for (int k_a = 0; k_a < map.n_amplitude_; ++k_a) {
         Eigen::Vector2d f = Eigen::Vector2d::Zero();

@@ -39,6 +39,15 @@ bool UturnOptions::is_valid(std::string* why) const {
   return check.ok();
 }
 
+bool UturnSettlingOptions::is_valid(std::string* why) const {
+  floquet::OptionsCheck check(why);
+  check.require(std::isfinite(fraction) && fraction > 0.0, "fraction", "must be > 0 (of D)");
+  check.require(std::isfinite(x_settled), "x_settled", "must be finite (m)");
+  check.require(std::isfinite(minimum_hold) && minimum_hold >= 0.0, "minimum_hold",
+                "must be >= 0 s");
+  return check.ok();
+}
+
 double uturn_path_length(double distance, double radius) {
   return distance + (floquet::pi - 2.0) * radius;
 }
@@ -207,6 +216,8 @@ double trailing_rms(const std::vector<TrajectorySample>& samples, std::size_t n5
 
 UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, double distance,
                              double turn_start, const UturnSettlingOptions& options) {
+  std::string why;
+  if (!options.is_valid(&why)) throw floquet::InputError("", "uturn settling", why);
   UturnSettling out;
   std::size_t n5 = samples.size();
   for (std::size_t k = 0; k < samples.size(); ++k) {

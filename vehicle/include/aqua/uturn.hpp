@@ -86,6 +86,7 @@ struct UturnSettlingOptions {
   // vehicle that crosses the far line at x = −5 m at a steep angle is "settled" just before N₅
   // (the RMS over a short enough window tends to |y − D| at N₅). (s), >= 0
   double minimum_hold = 2.0;
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 struct UturnSettling {
   // (s) from the turn's start; nullopt when x_settled is never reached, or when it is reached
@@ -98,6 +99,7 @@ struct UturnSettling {
   double hold_rms = 0.0;  // the RMS of y − D over [t(N₅) − minimum_hold, t(N₅)] (m), when reached
   double final_rms = 0.0;  // the RMS of y − D over the whole [turn_start, t(N₅)]
 };
+// Throws floquet::InputError for invalid options.
 UturnSettling uturn_settling(const std::vector<TrajectorySample>& samples, double distance,
                              double turn_start, const UturnSettlingOptions& options = {});
 

@@ -10,7 +10,8 @@
 //   (probability 3/12 for several variables, none for one), and pagmo's reinsertion (the best of
 //   parents and children, which keeps at least the thesis's elites). Sequential, as sga is.
 // - "pso" (the default): pagmo's generational particle swarm (pso_gen) on the same population,
-//   its evaluations in parallel through pagmo's thread_bfe.
+//   its evaluations in parallel through a batch evaluator on a fixed number of threads (each
+//   takes every k-th design, so the result does not depend on the thread count).
 // Both stop after `stall_generations` without improvement of the best (the thesis's 10) or at
 // `max_generations`; generations count as stalls only once a design has settled (before that,
 // the best is a penalty, and on the narrow turns a settled design is a small target). Seeded: the

@@ -62,6 +62,46 @@ TEST(UturnGuidance, LineOfSightTurnsBackToThePathWithinTheLimits) {
   EXPECT_THROW(aqua::UturnGuidance(pid, design, {}, bad), floquet::InputError);
 }
 
+// An inner controller that returns the surge speed reference it was given as its force, so that
+// a test reads what the guidance passed on.
+class SpeedReferenceEcho final : public aqua::Controller {
+ public:
+  std::string name() const override { return "echo"; }
+  aqua::ControllerState initial_state(const aqua::ControllerInput&) const override { return {}; }
+  aqua::Vector6 update(const aqua::ControllerInput& input, double,
+                       aqua::ControllerState&) const override {
+    return aqua::Vector6::Unit(0) * input.reference.velocity[0];
+  }
+};
+
+// u_d + rate ∫(u_d − u): 0.1 m/s short on the first track line (u_d = u_in = 0.5 m/s) for 20
+// updates of 0.05 s raises the reference by 0.3 · 0.1 · 0.05 per update, linearly, until it is
+// held at max_speed_boost; too fast, it comes down at once (no wind-up past the limit).
+TEST(UturnGuidance, SpeedIntegralRaisesTheSpeedReferenceWithinItsLimit) {
+  const UturnDesign design{.distance = 10.0, .radius = 2.0, .speed = 0.5};
+  aqua::UturnGuidanceOptions g;
+  g.speed_integral_rate = 0.3;
+  g.max_speed_boost = 0.02;
+  const SpeedReferenceEcho echo;
+  const aqua::UturnGuidance guided(echo, design, {}, g);
+  aqua::ControllerInput in;
+  in.eta[0] = -1.5;  // on the first track line, heading along it
+  in.nu[0] = 0.4;
+  aqua::ControllerState state = guided.initial_state(in);
+  const double dt = 0.05, step = 0.3 * 0.1 * dt;
+  for (int k = 0; k < 20; ++k) {
+    in.t = k * dt;
+    const double expected = 0.5 + std::min(k * step, 0.02);
+    EXPECT_NEAR(guided.update(in, k == 0 ? 0.0 : dt, state)[0], expected, 1e-12) << "update " << k;
+    EXPECT_NEAR(guided.diagnostics(state).back(), std::min(k * 0.1 * dt, 0.02 / 0.3), 1e-12);
+  }
+  in.nu[0] = 0.6;
+  EXPECT_NEAR(guided.update(in, dt, state)[0], 0.52 - step, 1e-12);
+  aqua::UturnGuidanceOptions bad;
+  bad.speed_integral_rate = -0.1;
+  EXPECT_THROW(aqua::UturnGuidance(echo, design, {}, bad), floquet::InputError);
+}
+
 // The ideal-force vehicle has a sway force, so it follows the path closely: the semicircle of
 // D = 10 m settles, identically on a second run.
 TEST(UturnGuidance, IdealForceVehicleSettlesOnTheSemicircle) {
@@ -85,7 +125,8 @@ TEST(UturnGuidance, IdealForceVehicleSettlesOnTheSemicircle) {
 }
 
 // Through the paddles: the D = 6 m semicircle settles with the vehicle level (its roll stays
-// below 0.1 rad) and on the second track line at x = −5 m.
+// below 0.1 rad) and on the second track line at x = −5 m, at the design's speed (the speed
+// integral's work: without it the PID's K_d alone holds 0.437 m/s there against the drag).
 TEST(UturnGuidance, FullVehicleFliesTheSemicircleLevelAndSettles) {
   const aqua::VehicleParameters p = aqua::default_parameters();
   const aqua::PaddleForceMap map(p);
@@ -95,10 +136,13 @@ TEST(UturnGuidance, FullVehicleFliesTheSemicircleLevelAndSettles) {
   ASSERT_TRUE(f.settling.settling_time.has_value());
   EXPECT_GE(*f.settling.settling_time, aqua::uturn_minimum_time(6.0));
   EXPECT_LT(std::abs(f.settling.lateral_error), 0.09);
-  double roll = 0.0;
-  for (const aqua::TrajectorySample& s : f.run.simulation.samples)
+  double roll = 0.0, speed_at_n5 = 0.0;
+  for (const aqua::TrajectorySample& s : f.run.simulation.samples) {
     roll = std::max(roll, std::abs(s.x[aqua::state_index::roll]));
+    if (s.t <= f.settling.time_at_x_settled) speed_at_n5 = s.x[aqua::state_index::u];
+  }
   EXPECT_LT(roll, 0.1);
+  EXPECT_NEAR(speed_at_n5, 0.5, 0.01);
   EXPECT_EQ(aqua::uturn_cost(f.settling), *f.settling.settling_time);
 }
 

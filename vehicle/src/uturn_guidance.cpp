@@ -24,6 +24,10 @@ bool UturnGuidanceOptions::is_valid(std::string* why) const {
                 "must be > 0 s");
   check.require(std::isfinite(max_turn_rate) && max_turn_rate > 0.0, "max_turn_rate",
                 "must be > 0 rad/s");
+  check.require(std::isfinite(speed_integral_rate) && speed_integral_rate >= 0.0,
+                "speed_integral_rate", "must be >= 0 1/s");
+  check.require(std::isfinite(max_speed_boost) && max_speed_boost >= 0.0, "max_speed_boost",
+                "must be >= 0 m/s");
   return check.ok();
 }
 
@@ -115,35 +119,48 @@ ControllerInput UturnGuidance::guided(const ControllerInput& input, double& s) c
   return out;
 }
 
+double UturnGuidance::advance_speed_integral(double integral, double error, double dt) const {
+  if (!(guidance_.speed_integral_rate > 0.0)) return 0.0;
+  // Held where the boost reaches its limit, so that it cannot wind up beyond it.
+  const double limit = guidance_.max_speed_boost / guidance_.speed_integral_rate;
+  return std::clamp(integral + dt * error, -limit, limit);
+}
+
 ControllerState UturnGuidance::initial_state(const ControllerInput& first) const {
   double s = -std::numeric_limits<double>::infinity();
   const ControllerState inner = inner_.initial_state(guided(first, s));
   ControllerState state;
-  state.values.resize(inner.values.size() + 1);
-  state.values << inner.values, s;
+  state.values.resize(inner.values.size() + 2);
+  state.values << inner.values, s, 0.0;
   return state;
 }
 
 Vector6 UturnGuidance::update(const ControllerInput& input, double dt,
                               ControllerState& state) const {
-  const Eigen::Index n = state.values.size() - 1;
+  const Eigen::Index n = state.values.size() - 2;
   double s = state.values[n];
   ControllerState inner{state.values.head(n)};
-  const Vector6 f = inner_.update(guided(input, s), dt, inner);
-  state.values << inner.values, s;
+  ControllerInput in = guided(input, s);
+  const double integral =
+      advance_speed_integral(state.values[n + 1], in.reference.velocity[0] - input.nu[0], dt);
+  in.reference.velocity[0] += guidance_.speed_integral_rate * integral;
+  const Vector6 f = inner_.update(in, dt, inner);
+  state.values << inner.values, s, integral;
   return f;
 }
 
 std::vector<std::string> UturnGuidance::diagnostic_names() const {
   std::vector<std::string> names = inner_.diagnostic_names();
   names.push_back("path_s");
+  names.push_back("speed_integral");
   return names;
 }
 
 std::vector<double> UturnGuidance::diagnostics(const ControllerState& state) const {
-  const Eigen::Index n = state.values.size() - 1;
+  const Eigen::Index n = state.values.size() - 2;
   std::vector<double> values = inner_.diagnostics(ControllerState{state.values.head(n)});
   values.push_back(state.values[n]);
+  values.push_back(state.values[n + 1]);
   return values;
 }
 

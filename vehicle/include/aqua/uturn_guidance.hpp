@@ -15,7 +15,10 @@
 //         sees ψ_d = ψ + the error ψ_los − ψ limited to max_heading_error, and the turn rate
 //         u κ(s*) + (ψ_los − ψ) / turn_time_constant limited to max_turn_rate;
 //   u_d = the speed profile at s*, φ_d = the bank profile of §5.2 at s* (its time at u_in),
-//   s_d = (x, y)(s*), z_d = θ_d = 0; (p, q, r)_d from the bank rate and that turn rate (2.5).
+//   s_d = (x, y)(s*), z_d = θ_d = 0; (p, q, r)_d from the bank rate and that turn rate (2.5);
+//   the inner controller sees u_d raised by speed_integral_rate ∫(u_d − u) dt: the projection
+//   keeps the along-track error at zero, so without it nothing builds the thrust the drag
+//   needs, and the PID's K_d e_u alone flew the D = 6 m semicircle at 0.437 m/s for 0.5.
 //
 //   PidController pid(uturn_pid_gains());
 //   UturnGuidance guided(pid, design);
@@ -43,6 +46,12 @@ struct UturnGuidanceOptions {
   double max_heading_error = 0.3;   // (rad), > 0
   double turn_time_constant = 2.0;  // (s), > 0
   double max_turn_rate = 0.2;       // (rad/s), > 0
+  // The speed loop: the inner controller sees u_d + speed_integral_rate ∫(u_d − u) dt (the
+  // boost held within ±max_speed_boost), so that a controller without a surge integral (the
+  // PID of uturn_pid_gains, whose along-track position error the projection keeps at zero)
+  // still reaches u_d against the drag. 0 turns it off.
+  double speed_integral_rate = 0.3;  // (1/s), >= 0
+  double max_speed_boost = 0.3;      // (m/s), >= 0
   bool is_valid(std::string* why) const;
 };
 
@@ -71,7 +80,7 @@ class UturnGuidance final : public Controller {
   UturnGuidance(const Controller& inner, const UturnDesign& design,
                 const UturnOptions& options = {}, const UturnGuidanceOptions& guidance = {});
   std::string name() const override { return inner_.name(); }
-  // The inner controller's state, then s* of the last update.
+  // The inner controller's state, then s* of the last update and the speed integral (m).
   ControllerState initial_state(const ControllerInput& first) const override;
   Vector6 update(const ControllerInput& input, double dt, ControllerState& state) const override;
   std::vector<std::string> diagnostic_names() const override;
@@ -79,6 +88,7 @@ class UturnGuidance final : public Controller {
 
  private:
   ControllerInput guided(const ControllerInput& input, double& s) const;
+  double advance_speed_integral(double integral, double error, double dt) const;
   const Controller& inner_;
   UturnDesign design_;
   UturnOptions options_;

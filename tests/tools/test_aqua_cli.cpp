@@ -549,7 +549,7 @@ TEST(AquaCli, UturnOptimizesWritesTheTableAndPlotsThePaths) {
                 "--restarts", "0", "--json", "--out", table, "--plot", plot});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* key : {"settling_time", "semicircle_settling_time", "radius", "speed", "bank",
-                          "evaluations", "wall_time", "minimum_time"}) {
+                          "evaluations", "wall_time", "minimum_time", "max_roll"}) {
     std::string quoted = "\"";
     quoted.append(key).append("\":");
     EXPECT_NE(r.out.find(quoted), std::string::npos) << key;
@@ -561,12 +561,16 @@ TEST(AquaCli, UturnOptimizesWritesTheTableAndPlotsThePaths) {
   EXPECT_EQ(json_number(r.out, "bank"), 0.0);
   EXPECT_EQ(json_number(r.out, "evaluations"), 16.0);  // 8 to start, 8 in the generation
   EXPECT_EQ(json_number(r.out, "minimum_time"), 5.0);
+  // A level one-variable turn at D = 3 m rolls a little, and never over.
+  EXPECT_GE(json_number(r.out, "max_roll"), 0.0);
+  EXPECT_LT(json_number(r.out, "max_roll"), 1.0);
   EXPECT_NE(r.err.find("aqua: D = 3 m: generation 1: best"), std::string::npos) << r.err;
   std::ifstream csv(table);
   std::string header, row, extra;
   std::getline(csv, header);
   std::getline(csv, row);
   EXPECT_EQ(header.rfind("distance,radius,speed,bank,settling_time", 0), 0u) << header;
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "max_roll") << header;
   EXPECT_EQ(row.rfind("3,", 0), 0u) << row;
   EXPECT_FALSE(std::getline(csv, extra));
   std::ifstream png(plot, std::ios::binary);

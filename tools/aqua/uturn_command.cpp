@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aqua/uturn_optimizer.hpp"
+#include "aqua/vehicle_state.hpp"
 #include "commands.hpp"
 #include "control_run.hpp"
 #include "controller_choice.hpp"
@@ -42,6 +43,9 @@ struct UturnRow {
   UturnOptimum optimum;
   double semicircle = 0.0;  // uturn_cost of R = D/2, u = 0.5 m/s, φ = 0
   double wall_time = 0.0;   // (s), the optimization alone
+  // The largest |φ| the optimum flew (rad): the settling time does not see a vehicle that rolls
+  // over on its way (NaN when its flight failed).
+  double max_roll = std::numeric_limits<double>::quiet_NaN();
 };
 
 std::vector<double> check_distances(std::vector<double> distances, const std::string& option) {
@@ -133,6 +137,13 @@ UturnRow optimize_at(const UturnArguments& a, double distance, const UturnCost& 
   return row;
 }
 
+double largest_roll(const UturnFlight& flight) {
+  double roll = 0.0;
+  for (const TrajectorySample& s : flight.run.simulation.samples)
+    roll = std::max(roll, std::abs(s.x[state_index::roll]));
+  return roll;
+}
+
 double settling_or_nan(double cost) {
   return cost < 1000.0 ? cost : std::numeric_limits<double>::quiet_NaN();
 }
@@ -149,19 +160,19 @@ void print_text(const UturnArguments& a, const std::vector<UturnRow>& rows) {
   std::printf("aqua uturn: %s, variables %s, controller %s, seed %u\n",
               a.optimization.algorithm.c_str(), a.variables.c_str(), a.controller.c_str(),
               a.optimization.seed);
-  std::printf("%8s %9s %10s %10s %13s %15s %8s %9s %11s %9s\n", "D (m)", "R_in (m)", "u_in (m/s)",
-              "bank (rad)", "settling (s)", "semicircle (s)", "shorter", "T_min (s)", "evaluations",
-              "wall (s)");
+  std::printf("%8s %9s %10s %10s %13s %15s %8s %9s %15s %11s %9s\n", "D (m)", "R_in (m)",
+              "u_in (m/s)", "bank (rad)", "settling (s)", "semicircle (s)", "shorter", "T_min (s)",
+              "max roll (rad)", "evaluations", "wall (s)");
   for (const UturnRow& r : rows) {
     const UturnDesign& d = r.optimum.design;
     char shorter[32] = "-";
     if (r.optimum.cost < 1000.0 && r.semicircle < 1000.0)
       std::snprintf(shorter, sizeof shorter, "%.1f%%",
                     100.0 * (1.0 - r.optimum.cost / r.semicircle));
-    std::printf("%8.3g %9.4f %10.4f %10.4f %13s %15s %8s %9.2f %11d %9.1f\n", r.distance, d.radius,
-                d.speed, d.bank, seconds_text(r.optimum.cost).c_str(),
+    std::printf("%8.3g %9.4f %10.4f %10.4f %13s %15s %8s %9.2f %15.3f %11d %9.1f\n", r.distance,
+                d.radius, d.speed, d.bank, seconds_text(r.optimum.cost).c_str(),
                 seconds_text(r.semicircle).c_str(), shorter, uturn_minimum_time(r.distance),
-                r.optimum.evaluations, r.wall_time);
+                r.max_roll, r.optimum.evaluations, r.wall_time);
     for (const std::string& w : r.optimum.warnings)
       std::cerr << "aqua: warning: D = " << r.distance << " m: " << w << "\n";
   }
@@ -177,6 +188,7 @@ void write_row_json(floquet::cli::JsonWriter& w, const UturnRow& r) {
   w.key("speed").value(d.speed);
   w.key("bank").value(d.bank);
   w.key("minimum_time").value(uturn_minimum_time(r.distance));
+  w.key("max_roll").value(r.max_roll);
   w.key("evaluations").value(r.optimum.evaluations);
   w.key("generations").value(r.optimum.generations);
   w.key("refinement_evaluations").value(r.optimum.refinement_evaluations);
@@ -205,14 +217,14 @@ void print_json(const UturnArguments& a, const std::vector<UturnRow>& rows) {
 std::string table_csv(const std::vector<UturnRow>& rows) {
   std::ostringstream out;
   out << "distance,radius,speed,bank,settling_time,semicircle_settling_time,minimum_time,"
-         "evaluations,wall_time\n";
+         "evaluations,wall_time,max_roll\n";
   out.precision(10);
   for (const UturnRow& r : rows) {
     const UturnDesign& d = r.optimum.design;
     out << r.distance << "," << d.radius << "," << d.speed << "," << d.bank << ","
         << settling_or_nan(r.optimum.cost) << "," << settling_or_nan(r.semicircle) << ","
         << uturn_minimum_time(r.distance) << "," << r.optimum.evaluations << "," << r.wall_time
-        << "\n";
+        << "," << r.max_roll << "\n";
   }
   return out.str();
 }
@@ -263,6 +275,10 @@ int run(UturnArguments& a) {
   std::vector<UturnRow> rows;
   for (const double d : distances) {
     rows.push_back(optimize_at(a, d, cost));
+    try {
+      rows.back().max_roll = largest_roll(fly(rows.back().optimum.design));
+    } catch (const floquet::NumericalError&) {  // a design that costs 3000: no roll to report
+    }
     std::fprintf(stderr, "aqua: D = %g m: done (%zu of %zu)\n", d, rows.size(), distances.size());
   }
   if (!a.out.empty()) floquet::cli::write_outputs({{a.out, table_csv(rows), "--out"}});

@@ -78,8 +78,10 @@ std::vector<double> distance_list(const UturnArguments& a) {
   return out;
 }
 
-// The decision variables from --variables, then the optimization options checked.
-void check_optimization(UturnArguments& a) {
+// The decision variables from --variables, then the optimization options checked: a field of
+// UturnOptimizationOptions that is one of the command's options is reported under that option
+// ("max_generations: reason" → --max-generations).
+void check_optimization(UturnArguments& a, const CLI::App& command) {
   UturnOptimizationOptions& o = a.optimization;
   o.radius = o.speed = o.bank = false;
   std::stringstream in(a.variables);
@@ -94,13 +96,11 @@ void check_optimization(UturnArguments& a) {
     flag = true;
   }
   std::string why;
-  if (!o.is_valid(&why)) {  // "max_generations: reason" → --max-generations, reason
+  if (!o.is_valid(&why)) {
     const std::size_t colon = why.find(':');
     std::string option = "--" + why.substr(0, colon);
     std::replace(option.begin(), option.end(), '_', '-');
-    if (option == "--variables" || option == "--algorithm" || option == "--threads" ||
-        option == "--max-generations" || option == "--stall-generations" ||
-        option == "--refine-evaluations" || option == "--restarts")
+    if (colon != std::string::npos && command.get_option_no_throw(option) != nullptr)
       throw floquet::InputError("", option, why.substr(colon + 2));
     throw floquet::InputError("", "uturn optimization", why);
   }
@@ -257,9 +257,9 @@ void plot_paths(const std::string& plot, const std::string& csv) {
   floquet::cli::run_plot_script("plot_uturn.py", {scratch.path().string(), plot});
 }
 
-int run(UturnArguments& a) {
+int run(UturnArguments& a, const CLI::App& command) {
   const std::vector<double> distances = distance_list(a);
-  check_optimization(a);
+  check_optimization(a, command);
   if (!a.plot.empty()) floquet::cli::check_plot_path(a.plot);
   floquet::cli::require_distinct_outputs({{"--out", a.out}, {"--plot", a.plot}});
   const VehicleParameters parameters = load(a.model);
@@ -326,7 +326,7 @@ Action add_uturn_command(CLI::App& app) {
   command->add_option("--out", a.out, "the table as CSV");
   command->add_flag("--json", a.json, "machine-readable result on standard output");
   command->add_option("--plot", a.plot, "the optimal paths (PNG)");
-  return [arguments] { return run(*arguments); };
+  return [arguments, command] { return run(*arguments, *command); };
 }
 
 }  // namespace aqua::cli

@@ -593,6 +593,8 @@ TEST(AquaCli, UturnRejectsBadInputWithOneLineAndNoFiles) {
       {{"--distance", "3", "--threads", "0"}, "--threads"},
       {{"--distance", "3", "--restarts", "-1"}, "--restarts"},
       {{"--distance", "3", "--controller", "lqr"}, "--controller"},
+      {{"--distance", "3", "--roll-limit", "0"}, "--roll-limit"},
+      {{"--distance", "3", "--roll-limit", "nan"}, "--roll-limit"},
   };
   for (const auto& [extra, option] : cases) {
     std::vector<std::string> args = {"uturn", "--out", table};

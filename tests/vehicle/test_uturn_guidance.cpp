@@ -141,9 +141,20 @@ TEST(UturnGuidance, FullVehicleFliesTheSemicircleLevelAndSettles) {
     roll = std::max(roll, std::abs(s.x[aqua::state_index::roll]));
     if (s.t <= f.settling.time_at_x_settled) speed_at_n5 = s.x[aqua::state_index::u];
   }
+  EXPECT_EQ(f.max_roll, roll);
+  EXPECT_GT(roll, 0.0);
   EXPECT_LT(roll, 0.1);
+  EXPECT_FALSE(f.rolled_over);
   EXPECT_NEAR(speed_at_n5, 0.5, 0.01);
   EXPECT_EQ(aqua::uturn_cost(f.settling), *f.settling.settling_time);
+  EXPECT_EQ(aqua::uturn_cost(f, {}), *f.settling.settling_time);
+  // The same flight under a roll limit below its roll: rolled over, a penalty by the excess.
+  aqua::UturnFlightOptions strict;
+  strict.roll_limit = 0.5 * roll;
+  const aqua::UturnFlight g = aqua::fly_uturn(p, map, pid, design, strict);
+  EXPECT_TRUE(g.rolled_over);
+  EXPECT_EQ(g.settling.settling_time, f.settling.settling_time);
+  EXPECT_DOUBLE_EQ(aqua::uturn_cost(g, strict), 1000.0 + 0.5 * roll);
 }
 
 }  // namespace

@@ -183,4 +183,25 @@ TEST(UturnOptimizer, UnsettledRunsCostMoreThanAnySettledOne) {
   EXPECT_EQ(aqua::uturn_cost(lost), 2000.0);
 }
 
+// A flight that rolled past the limit costs 1000 + the excess roll (+ the lateral term when it
+// did not settle either): above every settled flight, below every flight that never arrived.
+TEST(UturnOptimizer, FlightsThatRollOverCostByTheirExcessRoll) {
+  aqua::UturnFlightOptions o;
+  o.roll_limit = 1.5;
+  aqua::UturnFlight f;
+  f.settling.reached = true;
+  f.settling.settling_time = 25.0;
+  f.max_roll = 1.4;
+  EXPECT_EQ(aqua::uturn_cost(f, o), 25.0);  // rolled_over is fly_uturn's verdict
+  f.rolled_over = true;
+  f.max_roll = 2.25;
+  EXPECT_DOUBLE_EQ(aqua::uturn_cost(f, o), 1000.75);
+  f.settling.settling_time.reset();
+  f.settling.lateral_error = -0.4;
+  f.settling.hold_rms = 0.1;
+  EXPECT_DOUBLE_EQ(aqua::uturn_cost(f, o), 1001.15);
+  f.settling.reached = false;
+  EXPECT_EQ(aqua::uturn_cost(f, o), 2000.0);
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
 // `aqua uturn --distance D | --distances A:B[:STEP] [--variables radius,speed,bank]
-//  [--algorithm pso|thesis-ga] [--seed S] [--json] [--out TABLE.csv] [--plot PATHS.png]`:
+//  [--algorithm pso|thesis-ga] [--seed S] [--roll-limit RAD] [--json] [--out TABLE.csv]
+//  [--plot PATHS.png]`:
 // the optimal U-turn of the thesis's chapter 5 (Tables 5-1, 5-2) on the vehicle model.
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,19 +35,25 @@ struct UturnArguments {
   std::string variables = "radius";
   std::string controller = "pid";
   UturnOptimizationOptions optimization;
+  double roll_limit = UturnFlightOptions{}.roll_limit;  // (rad)
   std::string out, plot;
   bool json = false;
 };
 
-// One distance's optimum and the semicircle beside it.
+// One distance's optimum and the semicircle beside it, each with its flight (none when the
+// simulation failed), which the table's roll and the --plot paths are taken from.
 struct UturnRow {
   double distance = 0.0;
   UturnOptimum optimum;
+  std::optional<UturnFlight> optimum_flight;
   double semicircle = 0.0;  // uturn_cost of R = D/2, u = 0.5 m/s, φ = 0
-  double wall_time = 0.0;   // (s), the optimization alone
+  std::optional<UturnFlight> semicircle_flight;
+  double wall_time = 0.0;  // (s), the optimization alone
   // The largest |φ| the optimum flew (rad): the settling time does not see a vehicle that rolls
   // over on its way (NaN when its flight failed).
-  double max_roll = std::numeric_limits<double>::quiet_NaN();
+  double max_roll() const {
+    return optimum_flight ? optimum_flight->max_roll : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 std::vector<double> check_distances(std::vector<double> distances, const std::string& option) {
@@ -115,13 +123,28 @@ std::unique_ptr<Controller> uturn_controller(const UturnArguments& a,
 }
 
 UturnFlightOptions flight_options(const UturnArguments& a) {
+  if (!(a.roll_limit > 0.0))  // NaN too
+    throw floquet::InputError("", "--roll-limit", "must be > 0 rad (a large value: no limit)");
   UturnFlightOptions o;
+  o.roll_limit = a.roll_limit;
   o.loop.simulation.paddle = paddle_options(a.model);
   o.loop.simulation.motor = motor_model(a.model);
   return o;
 }
 
-UturnRow optimize_at(const UturnArguments& a, double distance, const UturnCost& cost) {
+using UturnFlier = std::function<UturnFlight(const UturnDesign&)>;
+
+// The flight of `design`, none when its simulation failed (a design that costs 3000).
+std::optional<UturnFlight> try_flight(const UturnFlier& fly, const UturnDesign& design) {
+  try {
+    return fly(design);
+  } catch (const floquet::NumericalError&) {
+    return std::nullopt;
+  }
+}
+
+UturnRow optimize_at(const UturnArguments& a, double distance, const UturnFlightOptions& flight,
+                     const UturnFlier& fly, const UturnCost& cost) {
   UturnRow row;
   row.distance = distance;
   UturnOptimizationOptions o = a.optimization;
@@ -133,15 +156,11 @@ UturnRow optimize_at(const UturnArguments& a, double distance, const UturnCost& 
   const auto start = std::chrono::steady_clock::now();
   row.optimum = optimize_uturn(distance, cost, o);
   row.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  row.semicircle = cost({.distance = distance, .radius = 0.5 * distance, .speed = 0.5});
+  row.optimum_flight = try_flight(fly, row.optimum.design);
+  row.semicircle_flight =
+      try_flight(fly, {.distance = distance, .radius = 0.5 * distance, .speed = 0.5});
+  row.semicircle = row.semicircle_flight ? uturn_cost(*row.semicircle_flight, flight) : 3000.0;
   return row;
-}
-
-double largest_roll(const UturnFlight& flight) {
-  double roll = 0.0;
-  for (const TrajectorySample& s : flight.run.simulation.samples)
-    roll = std::max(roll, std::abs(s.x[state_index::roll]));
-  return roll;
 }
 
 double settling_or_nan(double cost) {
@@ -172,7 +191,7 @@ void print_text(const UturnArguments& a, const std::vector<UturnRow>& rows) {
     std::printf("%8.3g %9.4f %10.4f %10.4f %13s %15s %8s %9.2f %15.3f %11d %9.1f\n", r.distance,
                 d.radius, d.speed, d.bank, seconds_text(r.optimum.cost).c_str(),
                 seconds_text(r.semicircle).c_str(), shorter, uturn_minimum_time(r.distance),
-                r.max_roll, r.optimum.evaluations, r.wall_time);
+                r.max_roll(), r.optimum.evaluations, r.wall_time);
     for (const std::string& w : r.optimum.warnings)
       std::cerr << "aqua: warning: D = " << r.distance << " m: " << w << "\n";
   }
@@ -188,7 +207,7 @@ void write_row_json(floquet::cli::JsonWriter& w, const UturnRow& r) {
   w.key("speed").value(d.speed);
   w.key("bank").value(d.bank);
   w.key("minimum_time").value(uturn_minimum_time(r.distance));
-  w.key("max_roll").value(r.max_roll);
+  w.key("max_roll").value(r.max_roll());
   w.key("evaluations").value(r.optimum.evaluations);
   w.key("generations").value(r.optimum.generations);
   w.key("refinement_evaluations").value(r.optimum.refinement_evaluations);
@@ -224,30 +243,28 @@ std::string table_csv(const std::vector<UturnRow>& rows) {
     out << r.distance << "," << d.radius << "," << d.speed << "," << d.bank << ","
         << settling_or_nan(r.optimum.cost) << "," << settling_or_nan(r.semicircle) << ","
         << uturn_minimum_time(r.distance) << "," << r.optimum.evaluations << "," << r.wall_time
-        << "," << r.max_roll << "\n";
+        << "," << r.max_roll() << "\n";
   }
   return out.str();
 }
 
 // The flown paths of each optimum and its semicircle (label,distance,radius,X,Y per sample),
 // for plot_uturn.py, which draws them over the desired paths (5.1).
-std::string paths_csv(const std::vector<UturnRow>& rows,
-                      const std::function<UturnFlight(const UturnDesign&)>& fly) {
+std::string paths_csv(const std::vector<UturnRow>& rows) {
   std::ostringstream out;
   out.precision(8);
   out << "label,distance,radius,X,Y\n";
-  for (const UturnRow& r : rows) {
-    const UturnDesign semicircle{.distance = r.distance, .radius = 0.5 * r.distance, .speed = 0.5};
-    for (const auto& [label, design] :
-         {std::pair{"optimum", r.optimum.design}, std::pair{"semicircle", semicircle}}) {
-      const UturnFlight f = fly(design);
+  for (const UturnRow& r : rows)
+    for (const auto& [label, flight] :
+         {std::pair{"optimum", &r.optimum_flight}, std::pair{"semicircle", &r.semicircle_flight}}) {
+      if (!*flight) continue;
+      const UturnFlight& f = **flight;
       for (std::size_t k = 0; k < f.run.simulation.samples.size(); k += 5) {
         const TrajectorySample& s = f.run.simulation.samples[k];
-        out << label << "," << r.distance << "," << design.radius << "," << s.x[0] << "," << s.x[1]
-            << "\n";
+        out << label << "," << r.distance << "," << f.design.radius << "," << s.x[0] << ","
+            << s.x[1] << "\n";
       }
     }
-  }
   return out.str();
 }
 
@@ -260,6 +277,7 @@ void plot_paths(const std::string& plot, const std::string& csv) {
 int run(UturnArguments& a, const CLI::App& command) {
   const std::vector<double> distances = distance_list(a);
   check_optimization(a, command);
+  const UturnFlightOptions flight = flight_options(a);
   if (!a.plot.empty()) floquet::cli::check_plot_path(a.plot);
   floquet::cli::require_distinct_outputs({{"--out", a.out}, {"--plot", a.plot}});
   const VehicleParameters parameters = load(a.model);
@@ -267,22 +285,17 @@ int run(UturnArguments& a, const CLI::App& command) {
   PaddleForceMapOptions map_options;
   map_options.paddle.motor = motor_model(a.model);
   const PaddleForceMap map(parameters, map_options);
-  const UturnFlightOptions flight = flight_options(a);
-  const auto fly = [&](const UturnDesign& d) {
+  const UturnFlier fly = [&](const UturnDesign& d) {
     return fly_uturn(parameters, map, *controller, d, flight);
   };
-  const UturnCost cost = [&](const UturnDesign& d) { return uturn_cost(fly(d).settling); };
+  const UturnCost cost = [&](const UturnDesign& d) { return uturn_cost(fly(d), flight); };
   std::vector<UturnRow> rows;
   for (const double d : distances) {
-    rows.push_back(optimize_at(a, d, cost));
-    try {
-      rows.back().max_roll = largest_roll(fly(rows.back().optimum.design));
-    } catch (const floquet::NumericalError&) {  // a design that costs 3000: no roll to report
-    }
+    rows.push_back(optimize_at(a, d, flight, fly, cost));
     std::fprintf(stderr, "aqua: D = %g m: done (%zu of %zu)\n", d, rows.size(), distances.size());
   }
   if (!a.out.empty()) floquet::cli::write_outputs({{a.out, table_csv(rows), "--out"}});
-  if (!a.plot.empty()) plot_paths(a.plot, paths_csv(rows, fly));
+  if (!a.plot.empty()) plot_paths(a.plot, paths_csv(rows));
   if (a.json)
     print_json(a, rows);
   else
@@ -322,6 +335,10 @@ Action add_uturn_command(CLI::App& app) {
   command
       ->add_option("--restarts", a.optimization.restarts,
                    "new searches (seed moved on) while no design has settled")
+      ->capture_default_str();
+  command
+      ->add_option("--roll-limit", a.roll_limit,
+                   "(rad) a flight that rolls further is unsettled (large: no limit)")
       ->capture_default_str();
   command->add_option("--out", a.out, "the table as CSV");
   command->add_flag("--json", a.json, "machine-readable result on standard output");

@@ -19,6 +19,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/generic.hpp>
 
+#include "aqua/vehicle_state.hpp"
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 
@@ -27,6 +28,8 @@ namespace aqua {
 UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap& map,
                       const Controller& controller, const UturnDesign& design,
                       const UturnFlightOptions& options) {
+  if (!(options.roll_limit > 0.0))  // NaN too
+    throw floquet::InputError("", "uturn flight", "roll_limit: must be > 0 rad (infinity: none)");
   const UturnManeuver m = make_uturn_maneuver(design, options.maneuver);
   const UturnGuidance guided(controller, design, options.maneuver, options.guidance);
   ClosedLoopOptions loop = options.loop;
@@ -36,6 +39,9 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
   flight.turn_start = m.turn_start;
   flight.run = run_closed_loop(parameters, map, guided, m.maneuver, loop);
   flight.settling = uturn_settling(flight.run.simulation.samples, design.distance, m.turn_start);
+  for (const TrajectorySample& s : flight.run.simulation.samples)
+    flight.max_roll = std::max(flight.max_roll, std::abs(s.x[state_index::roll]));
+  flight.rolled_over = flight.max_roll > options.roll_limit;
   return flight;
 }
 
@@ -44,6 +50,14 @@ double uturn_cost(const UturnSettling& settling) {
   return settling.reached
              ? uturn_unsettled_cost + std::max(std::abs(settling.lateral_error), settling.hold_rms)
              : 2000.0;
+}
+
+double uturn_cost(const UturnFlight& flight, const UturnFlightOptions& options) {
+  const UturnSettling& settling = flight.settling;
+  if (!flight.rolled_over || !settling.reached) return uturn_cost(settling);
+  const double lateral =
+      settling.settling_time ? 0.0 : std::max(std::abs(settling.lateral_error), settling.hold_rms);
+  return uturn_unsettled_cost + (flight.max_roll - options.roll_limit) + lateral;
 }
 
 bool UturnOptimizationOptions::is_valid(std::string* why) const {

@@ -28,6 +28,7 @@
 #include "aqua/closed_loop.hpp"
 #include "aqua/uturn.hpp"
 #include "aqua/uturn_guidance.hpp"
+#include "floquet/constants.hpp"
 #include "floquet/status.hpp"
 
 namespace aqua {
@@ -38,6 +39,8 @@ struct UturnFlight {
   double turn_start = 0.0;  // (s)
   UturnSettling settling;
   ClosedLoopResult run;
+  double max_roll = 0.0;     // the largest |φ| of the run's samples (rad)
+  bool rolled_over = false;  // max_roll above UturnFlightOptions::roll_limit
 };
 
 struct UturnFlightOptions {
@@ -61,10 +64,15 @@ struct UturnFlightOptions {
   // (D = 1 m: x = −5 m at about 42 s, against the reference's 19 s).
   double duration_factor = 1.2;
   double extra_duration = 20.0;  // (s)
+  // A flight that rolls further than this (rad) does not count as settled, whatever its lateral
+  // error (a departure: §5.4 has no bound on the roll; docs/uturn.md). π/2, the top of (5.3)'s
+  // bank: past it the vehicle has rolled beyond its side, and the D = 1 and 2 m optima without
+  // the bound rolled to 2.26 and 2.39 rad. Infinity gives the thesis's criterion.
+  double roll_limit = 0.5 * floquet::pi;
 };
 
 // Flies `design` with `controller` wrapped in UturnGuidance. Throws floquet::InputError for an
-// invalid design, NumericalError when the simulation fails.
+// invalid design or roll_limit, NumericalError when the simulation fails.
 UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap& map,
                       const Controller& controller, const UturnDesign& design,
                       const UturnFlightOptions& options = {});
@@ -75,6 +83,11 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
 // 2000 when it never got there. (optimize_uturn gives 3000 to a design whose flight throws
 // floquet::NumericalError.)
 double uturn_cost(const UturnSettling& settling);
+
+// The cost of a flight: uturn_cost(flight.settling), except that a flight that rolled over costs
+// 1000 + (max_roll − roll_limit) + the unsettled run's lateral term when it has one (2000 when it
+// never reached x = −5 m), above any settled run and ordered by how far it rolled past the limit.
+double uturn_cost(const UturnFlight& flight, const UturnFlightOptions& options);
 
 // Costs from this one up are penalties of unsettled runs (uturn_cost).
 inline constexpr double uturn_unsettled_cost = 1000.0;

@@ -579,6 +579,20 @@ TEST(AquaCli, UturnOptimizesWritesTheTableAndPlotsThePaths) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 }
 
+// --roll-limit reaches the cost: below any roll a flight has, no design settles, and the row
+// says why.
+TEST(AquaCli, UturnRollLimitBelowEveryFlightsRollLeavesNothingSettled) {
+  const CliRun r =
+      aqua_cli({"uturn", "--distance", "5", "--max-generations", "1", "--refine-evaluations", "0",
+                "--restarts", "0", "--roll-limit", "1e-4", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"settling_time\": null"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"semicircle_settling_time\": null"), std::string::npos) << r.out;
+  EXPECT_GT(json_number(r.out, "max_roll"), 1e-4);
+  EXPECT_NE(r.out.find("past --roll-limit 0.000 rad"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no design settled"), std::string::npos) << r.out;
+}
+
 TEST(AquaCli, UturnRejectsBadInputWithOneLineAndNoFiles) {
   TemporaryFolder folder;
   const std::string table = (folder.path() / "table.csv").string();

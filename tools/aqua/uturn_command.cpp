@@ -160,6 +160,13 @@ UturnRow optimize_at(const UturnArguments& a, double distance, const UturnFlight
   row.semicircle_flight =
       try_flight(fly, {.distance = distance, .radius = 0.5 * distance, .speed = 0.5});
   row.semicircle = row.semicircle_flight ? uturn_cost(*row.semicircle_flight, flight) : 3000.0;
+  if (row.optimum_flight && row.optimum_flight->rolled_over) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the best design's flight rolls to %.3f rad, past --roll-limit %.3f rad",
+                  row.optimum_flight->max_roll, flight.roll_limit);
+    row.optimum.warnings.push_back(text);
+  }
   return row;
 }
 

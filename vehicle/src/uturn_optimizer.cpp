@@ -45,19 +45,27 @@ UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap&
   return flight;
 }
 
+namespace {
+
+// How far an unsettled run that reached x = −5 m was from holding the line (m): the larger of
+// |y − D| there and the RMS over the last minimum_hold seconds; 0 for a settled run.
+double unsettled_lateral_term(const UturnSettling& settling) {
+  return settling.settling_time ? 0.0
+                                : std::max(std::abs(settling.lateral_error), settling.hold_rms);
+}
+
+}  // namespace
+
 double uturn_cost(const UturnSettling& settling) {
   if (settling.settling_time) return *settling.settling_time;
-  return settling.reached
-             ? uturn_unsettled_cost + std::max(std::abs(settling.lateral_error), settling.hold_rms)
-             : 2000.0;
+  return settling.reached ? uturn_unsettled_cost + unsettled_lateral_term(settling) : 2000.0;
 }
 
 double uturn_cost(const UturnFlight& flight, const UturnFlightOptions& options) {
   const UturnSettling& settling = flight.settling;
   if (!flight.rolled_over || !settling.reached) return uturn_cost(settling);
-  const double lateral =
-      settling.settling_time ? 0.0 : std::max(std::abs(settling.lateral_error), settling.hold_rms);
-  return uturn_unsettled_cost + (flight.max_roll - options.roll_limit) + lateral;
+  return uturn_unsettled_cost + (flight.max_roll - options.roll_limit) +
+         unsettled_lateral_term(settling);
 }
 
 bool UturnOptimizationOptions::is_valid(std::string* why) const {

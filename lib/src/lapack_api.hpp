@@ -26,7 +26,8 @@ struct LapackApi {
   // ldb, ldc).
   void (*dgemm)(int m, int n, int k, double alpha, const double* a, int lda, const double* b,
                 int ldb, double beta, double* c, int ldc);
-  // dgesv: solves a x = b in place (b ← x, a ← its LU factors, ipiv the pivots).
+  // dgesv: solves a x = b in place (b ← x, a ← its LU factors, ipiv the pivots); a and b must be
+  // finite (not checked).
   int (*dgesv)(int n, int nrhs, double* a, int lda, int* ipiv, double* b, int ldb);
   // SLICOT MB03VD (periodic Hessenberg), MB03VY (its orthogonal factors), MB03BD (periodic QZ),
   // with the Fortran interfaces of lib/src/slicot.hpp.

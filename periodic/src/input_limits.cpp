@@ -34,12 +34,17 @@ std::string read_file(const std::filesystem::path& path, const std::string& what
   if (size > max_bytes) throw InputError(file, "", exceeds("file size", max_bytes, "bytes"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open for reading");
-  // Read at most file_bytes + 1, in case the file grew since its size was taken.
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.peek() != std::char_traits<char>::eof())
-    throw InputError(file, "", "the file changed while it was read");
+  // In chunks appended to a reserved string: a string of the file's size would be zero-filled
+  // first, a pass over memory as long as the read itself (a tenth of loading a large model).
+  // More than `size` bytes: the file grew since its size was taken.
+  std::string text;
+  text.reserve(static_cast<std::size_t>(size));
+  std::array<char, 1 << 16> chunk;
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > size) throw InputError(file, "", "the file changed while it was read");
+  }
   return text;
 }
 

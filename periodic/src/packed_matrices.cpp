@@ -34,6 +34,15 @@ bool ends_a_number(char c) {
   return number_ends[static_cast<unsigned char>(c)];
 }
 
+// Where " #" first occurs in `line` (npos: nowhere). Searched by its '#', which is rare: a
+// search for " #" stops at every blank, and a matrix's line has one between any two numbers.
+std::size_t comment_start(std::string_view line) {
+  for (std::size_t hash = line.find('#', 1); hash != std::string_view::npos;
+       hash = line.find('#', hash + 1))
+    if (line[hash - 1] == ' ') return hash - 1;
+  return std::string_view::npos;
+}
+
 // Block scalars (`key: |`, `- >-`, with indicators) hold free text in which a line may look like
 // `cos: [[1, 2]]`; the tag itself would make a user's node look packed. Either: no packing.
 bool must_stay_unpacked(const std::string& text) {
@@ -42,7 +51,7 @@ bool must_stay_unpacked(const std::string& text) {
     std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
     std::string_view line(text.data() + begin, end - begin);
-    if (const std::size_t comment = line.find(" #"); comment != std::string_view::npos)
+    if (const std::size_t comment = comment_start(line); comment != std::string_view::npos)
       line = line.substr(0, comment);
     while (!line.empty() && (is_space(line.back()) || line.back() == '\r'))
       line.remove_suffix(1);

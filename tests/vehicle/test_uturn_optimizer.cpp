@@ -5,8 +5,10 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "aqua/uturn_optimizer.hpp"
 #include "floquet/errors.hpp"
@@ -101,6 +103,28 @@ TEST(UturnOptimizer, BadOptionsAreInputErrors) {
   aqua::UturnOptimizationOptions threads;
   threads.threads = 0;
   EXPECT_THROW(aqua::optimize_uturn(6.0, bowl, threads), floquet::InputError);
+}
+
+// fly_uturn checks these before it flies (the command maps the field to its option).
+TEST(UturnOptimizer, FlightOptionsNameTheFieldThatIsWrong) {
+  const auto why_invalid = [](const aqua::UturnFlightOptions& o) {
+    std::string why;
+    return o.is_valid(&why) ? std::string() : why;
+  };
+  aqua::UturnFlightOptions o;
+  EXPECT_EQ(why_invalid(o), "");
+  o.roll_limit = std::numeric_limits<double>::infinity();  // no limit: the thesis's criterion
+  EXPECT_EQ(why_invalid(o), "");
+  for (const double bad : {0.0, -1.0, std::nan("")}) {
+    o.roll_limit = bad;
+    EXPECT_EQ(why_invalid(o).rfind("roll_limit: must be > 0 rad", 0), 0u) << bad;
+  }
+  o = {};
+  o.duration_factor = 0.0;
+  EXPECT_EQ(why_invalid(o).rfind("duration_factor: ", 0), 0u);
+  o = {};
+  o.extra_duration = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(why_invalid(o).rfind("extra_duration: ", 0), 0u);
 }
 
 TEST(UturnOptimizer, FailedFlightsArePenalisedAndOtherErrorsReachTheCaller) {

@@ -89,6 +89,20 @@ std::vector<double> distance_list(const UturnArguments& a) {
 // The decision variables from --variables, then the optimization options checked: a field of
 // UturnOptimizationOptions that is one of the command's options is reported under that option
 // ("max_generations: reason" → --max-generations).
+// Throws InputError unless options.is_valid(): one naming the option a field comes from
+// (roll_limit → --roll-limit), or `what` for a field the command does not expose.
+template <class Options>
+void require_valid(const Options& options, const CLI::App& command, const std::string& what) {
+  std::string why;
+  if (options.is_valid(&why)) return;
+  const std::size_t colon = why.find(':');
+  std::string option = "--" + why.substr(0, colon);
+  std::replace(option.begin(), option.end(), '_', '-');
+  if (colon != std::string::npos && command.get_option_no_throw(option) != nullptr)
+    throw floquet::InputError("", option, why.substr(colon + 2));
+  throw floquet::InputError("", what, why);
+}
+
 void check_optimization(UturnArguments& a, const CLI::App& command) {
   UturnOptimizationOptions& o = a.optimization;
   o.radius = o.speed = o.bank = false;
@@ -103,15 +117,7 @@ void check_optimization(UturnArguments& a, const CLI::App& command) {
     if (flag) throw floquet::InputError("", "--variables", "'" + name + "' given twice");
     flag = true;
   }
-  std::string why;
-  if (!o.is_valid(&why)) {
-    const std::size_t colon = why.find(':');
-    std::string option = "--" + why.substr(0, colon);
-    std::replace(option.begin(), option.end(), '_', '-');
-    if (colon != std::string::npos && command.get_option_no_throw(option) != nullptr)
-      throw floquet::InputError("", option, why.substr(colon + 2));
-    throw floquet::InputError("", "uturn optimization", why);
-  }
+  require_valid(o, command, "uturn optimization");
 }
 
 // The controller flies the turn under UturnGuidance; the PID has the U-turn gains.
@@ -122,11 +128,10 @@ std::unique_ptr<Controller> uturn_controller(const UturnArguments& a,
   return make_controller(a.controller, parameters, settings);
 }
 
-UturnFlightOptions flight_options(const UturnArguments& a) {
-  if (!(a.roll_limit > 0.0))  // NaN too
-    throw floquet::InputError("", "--roll-limit", "must be > 0 rad (a large value: no limit)");
+UturnFlightOptions flight_options(const UturnArguments& a, const CLI::App& command) {
   UturnFlightOptions o;
   o.roll_limit = a.roll_limit;
+  require_valid(o, command, "uturn flight");
   o.loop.simulation.paddle = paddle_options(a.model);
   o.loop.simulation.motor = motor_model(a.model);
   return o;
@@ -284,7 +289,7 @@ void plot_paths(const std::string& plot, const std::string& csv) {
 int run(UturnArguments& a, const CLI::App& command) {
   const std::vector<double> distances = distance_list(a);
   check_optimization(a, command);
-  const UturnFlightOptions flight = flight_options(a);
+  const UturnFlightOptions flight = flight_options(a, command);
   if (!a.plot.empty()) floquet::cli::check_plot_path(a.plot);
   floquet::cli::require_distinct_outputs({{"--out", a.out}, {"--plot", a.plot}});
   const VehicleParameters parameters = load(a.model);

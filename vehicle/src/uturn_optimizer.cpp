@@ -25,11 +25,21 @@
 
 namespace aqua {
 
+bool UturnFlightOptions::is_valid(std::string* why) const {
+  floquet::OptionsCheck check(why);
+  check.require(roll_limit > 0.0, "roll_limit", "must be > 0 rad (a large value: no limit)");
+  check.require(std::isfinite(duration_factor) && duration_factor > 0.0, "duration_factor",
+                "must be a finite number > 0");
+  check.require(std::isfinite(extra_duration) && extra_duration >= 0.0, "extra_duration",
+                "must be a finite number >= 0 s");
+  return check.ok();
+}
+
 UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap& map,
                       const Controller& controller, const UturnDesign& design,
                       const UturnFlightOptions& options) {
-  if (!(options.roll_limit > 0.0))  // NaN too
-    throw floquet::InputError("", "uturn flight", "roll_limit: must be > 0 rad (infinity: none)");
+  if (std::string why; !options.is_valid(&why))
+    throw floquet::InputError("", "uturn flight", why);
   const UturnManeuver m = make_uturn_maneuver(design, options.maneuver);
   const UturnGuidance guided(controller, design, options.maneuver, options.guidance);
   ClosedLoopOptions loop = options.loop;

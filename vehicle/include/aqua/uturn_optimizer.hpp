@@ -69,10 +69,12 @@ struct UturnFlightOptions {
   // bank: past it the vehicle has rolled beyond its side, and the D = 1 and 2 m optima without
   // the bound rolled to 2.26 and 2.39 rad. Infinity gives the thesis's criterion.
   double roll_limit = 0.5 * floquet::pi;
+  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
 };
 
 // Flies `design` with `controller` wrapped in UturnGuidance. Throws floquet::InputError for an
-// invalid design or roll_limit, NumericalError when the simulation fails.
+// invalid design or options (UturnFlightOptions::is_valid), NumericalError when the simulation
+// fails.
 UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap& map,
                       const Controller& controller, const UturnDesign& design,
                       const UturnFlightOptions& options = {});

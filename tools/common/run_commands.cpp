@@ -1,7 +1,5 @@
 #include "run_commands.hpp"
 
-#include <malloc.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -34,16 +32,6 @@ int checked_standard_output(int code, const std::string& program) {
   return code == 0 ? 1 : code;
 }
 
-// A run allocates and frees the same matrices level after level (the step search, each level's
-// worker threads). glibc would give large blocks back to the kernel at each free (mmap'd from
-// 128 KB, the heap's top trimmed from 128 KB), and touching them again costs a page fault per
-// 4 KB. Keeping them saves 3 % of `floquet exponents` at n = 50 and 1.5 % at n = 200
-// (docs/ARCHITECTURE.md, "Start-up and memory"); memory is returned when the process ends.
-void keep_freed_memory() {
-  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
-}
-
 int run_action(CLI::App& app, const std::vector<std::pair<std::string, Action>>& commands,
                const std::string& program) {
   for (const auto& [name, action] : commands)
@@ -56,8 +44,8 @@ int run_action(CLI::App& app, const std::vector<std::pair<std::string, Action>>&
 
 int run_commands(CLI::App& app, int argc, char** argv,
                  const std::vector<std::pair<std::string, Action>>& commands,
-                 const std::string& program) {
-  keep_freed_memory();
+                 const std::string& program, const HeapSetup& heap) {
+  set_up_heap(heap);
   install_interrupt_cleanup(program.c_str());
   // OpenBLAS, in the LAPACK plugin the programs open on first use, runs on one thread unless the
   // user asks otherwise: the stepping loops are parallel over steps already, and OpenBLAS's idle

@@ -9,14 +9,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "process_heap.hpp"
+
 namespace floquet::cli {
 
 using Action = std::function<int()>;
 
 // `commands` pairs each subcommand's name with the action its add_*_command returned; `program`
-// prefixes the messages ("floquet: error: …").
+// prefixes the messages ("floquet: error: …"); `heap` is set up first (process_heap.hpp).
 int run_commands(CLI::App& app, int argc, char** argv,
                  const std::vector<std::pair<std::string, Action>>& commands,
-                 const std::string& program);
+                 const std::string& program, const HeapSetup& heap = {});
 
 }  // namespace floquet::cli

@@ -2,11 +2,16 @@
 // 2 bad input or usage.
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <cstdio>
 #include <new>
 
 #include "commands.hpp"
 #include "run_commands.hpp"
+
+// The dense routes' matrices on huge pages: 3–6 % of `floquet exponents` at n = 200, 3 % of a
+// Mathieu chart (docs/dense-performance.md, "Memory").
+constexpr floquet::cli::HeapSetup dense_run_heap{.huge_page_heap = std::size_t{64} << 20};
 
 // The function try block catches what run_commands cannot: an allocation failure while the
 // commands are set up (a tiny `ulimit -v`). fputs does not allocate.
@@ -23,7 +28,7 @@ int main(int argc, char** argv) try {
                        {"lqr", add_lqr_command(app)},
                        {"lyapunov", add_lyapunov_command(app)},
                        {"h2norm", add_h2norm_command(app)}},
-                      "floquet");
+                      "floquet", dense_run_heap);
 } catch (const std::bad_alloc&) {
   std::fputs("floquet: error: out of memory\n", stderr);
   return 1;

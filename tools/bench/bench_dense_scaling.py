@@ -13,8 +13,8 @@ written as floquet-model/1 YAML (and as the JSON scipy_npass.py reads).
 
 For each n it prints
 - the median wall and CPU time (user + system, of the child) of the whole floquet process (--runs
-  runs) and of the scipy process (one run for n >= 100, else --runs), their ratio, and the largest
-  difference between the two exponent sets;
+  runs, at least 15 below n = 100) and of the scipy process (--runs runs, at most 3 from n = 100
+  on), their ratio, and the largest difference between the two exponent sets;
 - `cpu/wall` of floquet (about 2 when both cores work);
 - the floor: the step count floquet chose times one n x n product (numpy's matmul on one thread:
   OpenBLAS's dgemm, the best product on this machine), and floquet's wall time over it;
@@ -114,9 +114,12 @@ def exponents(output):
 def bench(n, args, folder, baseline_env):
     yaml_path, json_path = write_model(folder, n, args.seed)
     floquet = [str(pathlib.Path(args.bin) / "floquet"), "exponents", str(yaml_path), "--json"]
-    f_wall, f_cpu, f_out = medians(floquet, args.runs)
+    # Below n = 100 a floquet process takes milliseconds, and a 5-run median moved by a fifth
+    # between runs of the benchmark; 15 runs cost well under a second. The scipy process at
+    # n = 200 took 24 to 37 s in runs of the same day, so its median is of 3 runs there.
+    f_wall, f_cpu, f_out = medians(floquet, args.runs if n >= 100 else max(args.runs, 15))
     scipy = ["/usr/bin/python3", str(HERE / "scipy_npass.py"), str(json_path), "1"]
-    s_wall, _, s_out = medians(scipy, 1 if n >= 100 else args.runs, baseline_env)
+    s_wall, _, s_out = medians(scipy, min(args.runs, 3) if n >= 100 else args.runs, baseline_env)
     ours, theirs = exponents(f_out), exponents(s_out)
     difference = max(abs(a - b) for a, b in zip(ours, theirs))
     steps = json.loads(f_out)["steps"]

@@ -39,8 +39,9 @@ void column_major_dgemm(int m, int n, int k, double alpha, const double* a, int 
   dgemm_(&no_transpose, &no_transpose, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
 }
 
-// The _work form: LAPACKE_dgesv first scans a and b for NaN (1 % of a dense exponent run at n = 50),
-// and its only caller, the Padé solve of expm_into, has checked its matrix finite already.
+// The _work form: LAPACKE_dgesv first scans a and b for NaN (1 % of a dense exponent run at
+// n = 50), and its only caller, the Padé solve of expm_into, has checked its matrix finite
+// already.
 int column_major_dgesv(int n, int nrhs, double* a, int lda, int* ipiv, double* b, int ldb) {
   return LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, nrhs, a, lda, ipiv, b, ldb);
 }

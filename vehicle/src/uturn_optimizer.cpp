@@ -38,8 +38,7 @@ bool UturnFlightOptions::is_valid(std::string* why) const {
 UturnFlight fly_uturn(const VehicleParameters& parameters, const PaddleForceMap& map,
                       const Controller& controller, const UturnDesign& design,
                       const UturnFlightOptions& options) {
-  if (std::string why; !options.is_valid(&why))
-    throw floquet::InputError("", "uturn flight", why);
+  if (std::string why; !options.is_valid(&why)) throw floquet::InputError("", "uturn flight", why);
   const UturnManeuver m = make_uturn_maneuver(design, options.maneuver);
   const UturnGuidance guided(controller, design, options.maneuver, options.guidance);
   ClosedLoopOptions loop = options.loop;

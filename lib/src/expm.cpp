@@ -181,6 +181,11 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
   // is well conditioned for the ‖A‖ each degree is used at (Higham 2005), and for N = 2 the
   // generic triangular solves cost more than the rest of the exponential.
   w.T = w.V - w.U;
+  // Only an A whose powers overflow before the scaling gets here with non-finite entries (‖A‖₁
+  // beyond ~1e154); LAPACK's solve would not say so.
+  if (!w.T.allFinite())
+    throw LinalgError("expm: the Padé denominator is not finite (‖A‖₁ = " + std::to_string(norm) +
+                      " overflows its powers)");
   if constexpr (Matrix::RowsAtCompileTime == Eigen::Dynamic) {
     result.resize(n, n);
     solve_pade_system(w, result);

@@ -40,8 +40,7 @@ void column_major_dgemm(int m, int n, int k, double alpha, const double* a, int 
 }
 
 // The _work form: LAPACKE_dgesv first scans a and b for NaN (1 % of a dense exponent run at
-// n = 50), and its only caller, the Padé solve of expm_into, has checked its matrix finite
-// already.
+// n = 50), and its only caller, the Padé solve of expm_into, checks its matrix finite before.
 int column_major_dgesv(int n, int nrhs, double* a, int lda, int* ipiv, double* b, int ldb) {
   return LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, nrhs, a, lda, ipiv, b, ldb);
 }

@@ -45,6 +45,7 @@ std::string read_file(const std::filesystem::path& path, const std::string& what
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
     if (text.size() > size) throw InputError(file, "", "the file changed while it was read");
   }
+  if (in.bad()) throw InputError(file, "", "cannot read: an input/output error");
   return text;
 }
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,18 @@ inline std::vector<double> magnus_node_offsets(StepRule rule) {
       return {-std::sqrt(15.0) / 10.0, 0.0, std::sqrt(15.0) / 10.0};
     default:
       return {};
+  }
+}
+
+// How many matrices of MagnusScratch the rule's formulas below use (s[0] up to it).
+inline std::size_t magnus_scratch_used(StepRule rule) {
+  switch (rule) {
+    case StepRule::midpoint:
+      return 1;
+    case StepRule::magnus4:
+      return 3;
+    default:
+      return 12;
   }
 }
 

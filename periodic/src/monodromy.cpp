@@ -52,37 +52,22 @@ int thread_count(const PeriodicMatrix& A, int requested, int m) {
   return std::clamp(threads, 1, affordable);
 }
 
-// The n×n matrices of `w` that the exponential rules use: the scratch of their formulas
-// (magnus_exponents.hpp: one for the midpoint rule, three for magnus4, twelve for magnus6) and
-// the exponential's six. Other rules size their own.
-void size_for_steps(StepWorkspace& w, StepRule rule, Eigen::Index n) {
-  const std::size_t scratch = rule == StepRule::midpoint  ? 1
-                              : rule == StepRule::magnus4 ? 3
-                              : rule == StepRule::magnus6 ? w.scratch.size()
-                                                          : 0;
-  if (scratch == 0) return;
-  for (std::size_t i = 0; i < scratch; ++i)
-    w.scratch[i].resize(n, n);
-  for (Eigen::MatrixXd* m : {&w.expm.A2, &w.expm.A4, &w.expm.A6, &w.expm.U, &w.expm.V, &w.expm.T})
-    m->resize(n, n);
-}
-
 // Runs task(i, workspace) for i in [0, tasks) on `threads` threads, each with its own
 // StepWorkspace, handing out the tasks in increasing order to whichever thread is free (tasks
 // may differ in cost). The work of a task never depends on which thread runs it, so results are
 // identical for every thread count. On failure no further task starts, and the exception of the
 // lowest failing task is rethrown: every lower task had started, so that is the one a single
 // thread would have met first.
-// The workspaces are sized here, in the calling thread, for the rule's n×n steps: their memory then
-// comes from the caller's heap (a huge-page one in the programs, and pages a previous level
-// already touched) instead of a new arena of each worker thread, where every page is a fault
-// (docs/dense-performance.md, "Memory").
-void run_tasks(int tasks, int threads, StepRule rule, Eigen::Index n,
+// The workspaces are sized here, in the calling thread (Stepper::size_workspace), so that their
+// memory comes from that thread's heap (in `floquet`, a huge-page one when it is the main thread)
+// and, level after level of a search, from pages already touched, instead of from a new arena
+// of each worker, where every page is a fault (docs/dense-performance.md, "Memory").
+void run_tasks(int tasks, int threads, const Stepper& stepper,
                const std::function<void(int, StepWorkspace&)>& task) {
   threads = std::clamp(threads, 1, std::max(1, tasks));
   std::vector<StepWorkspace> workspaces(static_cast<std::size_t>(threads));
   for (StepWorkspace& w : workspaces)
-    size_for_steps(w, rule, n);
+    stepper.size_workspace(w);
   if (threads == 1) {
     for (int i = 0; i < tasks; ++i)
       task(i, workspaces.front());
@@ -201,12 +186,11 @@ StepFactors step_factors(const PeriodicMatrix& A, const SteppingOptions& options
   result.log_norms.resize(m);
   const std::unique_ptr<Stepper> stepper = make_stepper(options.rule, A, options.rule_options);
   stepper->prepare(result.grid);
-  run_tasks(m, thread_count(A, options.threads, m), options.rule, A.rows(),
-            [&](int k, StepWorkspace& workspace) {
-              result.log_norms[k] =
-                  stepper->step(result.grid[k], result.grid[k + 1], result.factors[k], workspace);
-              check_finite(result.factors[k], k, result.grid);
-            });
+  run_tasks(m, thread_count(A, options.threads, m), *stepper, [&](int k, StepWorkspace& workspace) {
+    result.log_norms[k] =
+        stepper->step(result.grid[k], result.grid[k + 1], result.factors[k], workspace);
+    check_finite(result.factors[k], k, result.grid);
+  });
   return result;
 }
 
@@ -240,9 +224,9 @@ std::vector<Eigen::MatrixXd> detail::grouped_step_factors(const PeriodicMatrix& 
   int merged = 0;
   std::mutex merge_mutex;
   FactorGrouping across(condition_limit);
-  run_tasks(blocks, thread_count(A, options.threads, m), options.rule, A.rows(),
+  run_tasks(blocks, thread_count(A, options.threads, m), *stepper,
             [&](int b, StepWorkspace& workspace) {
-              // The step rules use all of the workspace's scratch; H and the grouping are local.
+              // The step rules use the workspace's scratch; H and the grouping are local.
               Eigen::MatrixXd H;
               FactorGrouping grouping(condition_limit);
               for (int k = b * block; k < std::min(m, (b + 1) * block); ++k) {

@@ -25,6 +25,12 @@ class MagnusStepper final : public Stepper {
     return detail::exponential_of(detail::magnus_exponent(rule_, h, w.scratch), t0, t1, transition,
                                   w.expm);
   }
+  void size_workspace(StepWorkspace& w) const override {
+    const Eigen::Index n = A_.rows();
+    for (std::size_t i = 0; i < detail::magnus_scratch_used(rule_); ++i)
+      w.scratch[i].resize(n, n);
+    w.expm.resize(n);
+  }
 
  private:
   StepRule rule_;

@@ -1,5 +1,7 @@
 #include "floquet/linalg/expm.hpp"
 
+#include "floquet/linalg/errors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -169,6 +171,15 @@ TEST(Expm, WorkspaceCanBeReusedAcrossSizes) {
 
 TEST(Expm, RejectsNonSquare) {
   EXPECT_THROW(expm(Eigen::MatrixXd::Zero(2, 3)), std::invalid_argument);
+}
+
+// ‖A‖₁ = 2e160: A² overflows before the scaling by 2^-s, and the Padé system is not finite. The
+// answer is then a LinalgError at every size, not NaN (Eigen's LU below n = 16, LAPACK above).
+TEST(Expm, APowerThatOverflowsIsALinalgErrorAtEverySize) {
+  for (const int n : {3, 20}) {
+    const Eigen::MatrixXd A = 1e160 * Eigen::MatrixXd::Identity(n, n);
+    EXPECT_THROW(expm(A), floquet::linalg::LinalgError) << n;
+  }
 }
 
 TEST(PreciseExpm, AgreesWithPadeToRounding) {

@@ -120,7 +120,11 @@ TEST(UturnOptimizer, FlightOptionsNameTheFieldThatIsWrong) {
     EXPECT_EQ(why_invalid(o).rfind("roll_limit: must be > 0 rad", 0), 0u) << bad;
   }
   o = {};
-  o.duration_factor = 0.0;
+  o.duration_factor = -1.0;
+  EXPECT_EQ(why_invalid(o).rfind("duration_factor: ", 0), 0u);
+  o.duration_factor = 0.0;  // a run of extra_duration alone
+  EXPECT_EQ(why_invalid(o), "");
+  o.extra_duration = 0.0;
   EXPECT_EQ(why_invalid(o).rfind("duration_factor: ", 0), 0u);
   o = {};
   o.extra_duration = std::numeric_limits<double>::infinity();

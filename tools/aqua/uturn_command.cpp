@@ -86,13 +86,12 @@ std::vector<double> distance_list(const UturnArguments& a) {
   return out;
 }
 
-// The decision variables from --variables, then the optimization options checked: a field of
-// UturnOptimizationOptions that is one of the command's options is reported under that option
-// ("max_generations: reason" → --max-generations).
-// Throws InputError unless options.is_valid(): one naming the option a field comes from
-// (roll_limit → --roll-limit), or `what` for a field the command does not expose.
+// Throws InputError unless options.is_valid(): one naming the command's option a field comes
+// from ("max_generations: reason" → --max-generations, roll_limit → --roll-limit), or `what` for
+// a field the command does not expose.
 template <class Options>
-void require_valid(const Options& options, const CLI::App& command, const std::string& what) {
+void require_valid_for_command(const Options& options, const CLI::App& command,
+                               const std::string& what) {
   std::string why;
   if (options.is_valid(&why)) return;
   const std::size_t colon = why.find(':');
@@ -103,6 +102,7 @@ void require_valid(const Options& options, const CLI::App& command, const std::s
   throw floquet::InputError("", what, why);
 }
 
+// The decision variables from --variables, then the optimization options checked.
 void check_optimization(UturnArguments& a, const CLI::App& command) {
   UturnOptimizationOptions& o = a.optimization;
   o.radius = o.speed = o.bank = false;
@@ -117,7 +117,7 @@ void check_optimization(UturnArguments& a, const CLI::App& command) {
     if (flag) throw floquet::InputError("", "--variables", "'" + name + "' given twice");
     flag = true;
   }
-  require_valid(o, command, "uturn optimization");
+  require_valid_for_command(o, command, "uturn optimization");
 }
 
 // The controller flies the turn under UturnGuidance; the PID has the U-turn gains.
@@ -131,7 +131,7 @@ std::unique_ptr<Controller> uturn_controller(const UturnArguments& a,
 UturnFlightOptions flight_options(const UturnArguments& a, const CLI::App& command) {
   UturnFlightOptions o;
   o.roll_limit = a.roll_limit;
-  require_valid(o, command, "uturn flight");
+  require_valid_for_command(o, command, "uturn flight");
   o.loop.simulation.paddle = paddle_options(a.model);
   o.loop.simulation.motor = motor_model(a.model);
   return o;

@@ -27,11 +27,17 @@ void reserve_huge_page_heap(std::size_t bytes) {
 }  // namespace
 
 void set_up_heap(const HeapSetup& setup) {
-  if (setup.keep_freed) {
-    ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
-    ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  }
-  if (setup.huge_page_heap > 0 && setup.keep_freed) reserve_huge_page_heap(setup.huge_page_heap);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  (void)setup;  // the sanitizers' allocators ignore mallopt, and would quarantine the reserve
+#else
+  if (!setup.keep_freed) return;
+  // glibc before 2.35 refuses a threshold above 32 MiB; then neither the trim threshold (which
+  // would freeze the mmap threshold at its 128 KiB start) nor the reserve (which would be mmap'd
+  // and unmapped again) is set.
+  if (::mallopt(M_MMAP_THRESHOLD, 256 << 20) != 1) return;
+  ::mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  if (setup.huge_page_heap > 0) reserve_huge_page_heap(setup.huge_page_heap);
+#endif
 }
 
 }  // namespace floquet::cli

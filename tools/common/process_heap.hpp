@@ -17,13 +17,16 @@ struct HeapSetup {
   bool keep_freed = true;
   // Bytes by which the heap is grown at start and advised for transparent huge pages
   // (MADV_HUGEPAGE; the development machine's mode is "madvise"): one fault per 2 MiB. 0: none.
-  // Best effort: when the memory is not there (ulimit -v) nothing is reserved. Worker threads
-  // allocate from arenas of their own, which this does not reach (one arena for all threads
-  // gained 2 % more at n = 200 and cost a Mathieu chart 5 % in lock contention).
+  // Needs keep_freed (else the block would be mmap'd and given back). Best effort: when the
+  // memory is not there nothing is reserved; under a ulimit -v with room for it, it takes 64 MiB
+  // of that room from the arenas of later worker threads (the main thread's allocations reuse
+  // it). Worker threads allocate from arenas of their own, which this does not reach (one arena
+  // for all threads gained 2 % more at n = 200 and cost a Mathieu chart 5 % in lock contention).
   std::size_t huge_page_heap = 0;
 };
 
-// Applies `setup` to the process; call it first in main(), before any thread exists.
+// Applies `setup` to the process (run_commands does, before the command runs). Nothing under
+// AddressSanitizer or ThreadSanitizer, whose allocators ignore these settings.
 void set_up_heap(const HeapSetup& setup);
 
 }  // namespace floquet::cli

@@ -28,10 +28,12 @@ namespace aqua {
 bool UturnFlightOptions::is_valid(std::string* why) const {
   floquet::OptionsCheck check(why);
   check.require(roll_limit > 0.0, "roll_limit", "must be > 0 rad (a large value: no limit)");
-  check.require(std::isfinite(duration_factor) && duration_factor > 0.0, "duration_factor",
-                "must be a finite number > 0");
+  check.require(std::isfinite(duration_factor) && duration_factor >= 0.0, "duration_factor",
+                "must be a finite number >= 0");
   check.require(std::isfinite(extra_duration) && extra_duration >= 0.0, "extra_duration",
                 "must be a finite number >= 0 s");
+  check.require(duration_factor > 0.0 || extra_duration > 0.0, "duration_factor",
+                "and extra_duration are both 0: the run would have no duration");
   return check.ok();
 }
 

@@ -70,6 +70,10 @@ class Stepper {
                       StepWorkspace& workspace) const = 0;
   // The same, allocating its own storage.
   StepTransition step(double t0, double t1) const;
+  // Sizes the parts of `workspace` that step() uses, so that a caller can have their memory
+  // allocated by the thread it chooses (the stepping loops: the calling thread, before the
+  // workers start). Optional: step() sizes what it needs itself. Default: nothing.
+  virtual void size_workspace(StepWorkspace& workspace) const { (void)workspace; }
 };
 
 // A stepper for A (square), which must outlive it. Throws InputError if the rule cannot be applied

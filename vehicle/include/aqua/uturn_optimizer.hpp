@@ -69,7 +69,9 @@ struct UturnFlightOptions {
   // bank: past it the vehicle has rolled beyond its side, and the D = 1 and 2 m optima without
   // the bound rolled to 2.26 and 2.39 rad. Infinity gives the thesis's criterion.
   double roll_limit = 0.5 * floquet::pi;
-  bool is_valid(std::string* why) const;  // false with "field: reason" in *why
+  // false with "field: reason" in *why; checks the fields above the nested options (those are
+  // checked where they are used: make_uturn_maneuver, UturnGuidance, run_closed_loop)
+  bool is_valid(std::string* why) const;
 };
 
 // Flies `design` with `controller` wrapped in UturnGuidance. Throws floquet::InputError for an

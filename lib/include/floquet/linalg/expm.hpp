@@ -19,6 +19,12 @@ struct BasicExpmWorkspace {
   Matrix A2, A4, A6, U, V, T;
   Eigen::PartialPivLU<Matrix> lu;
   Eigen::VectorXi pivots;  // of LAPACK's dgesv, which solves the Padé system from n = 16 on
+  // Every matrix at n×n, as expm_into() would size them for an exponential of that size (A4 and
+  // A6 from degree 5 and 7 on).
+  void resize(Eigen::Index n) {
+    for (Matrix* m : {&A2, &A4, &A6, &U, &V, &T})
+      m->resize(n, n);
+  }
 };
 using ExpmWorkspace = BasicExpmWorkspace<Eigen::MatrixXd>;
 // Fixed-size scratch (N = 2, 3, 4): small problems skip the heap and the dynamic-size kernels.

@@ -68,6 +68,30 @@ find_package(LAPACKE REQUIRED)
 find_package(SLICOT REQUIRED)
 find_package(KLU REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# `floquet` runs on the static C++ runtime and yaml-cpp's static archive (docs/packaging.md,
+# "Start-up"): loading and binding the shared libstdc++, libgcc_s and yaml-cpp was about 1.5 ms of
+# each run. Only that program: `aqua` needs pagmo2, a shared C++ library; the libraries, the tests
+# and the Python module keep the shared runtime. Off under the sanitizers, whose runtimes expect it.
+option(FLOQUET_STATIC_PROGRAM_RUNTIME "Link floquet with the static C++ runtime and yaml-cpp" ON)
+if(FLOQUET_SANITIZE OR FLOQUET_SANITIZE_THREAD OR FLOQUET_LIBFUZZER)
+  set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
+endif()
+find_library(YAML_CPP_STATIC_LIBRARY NAMES libyaml-cpp.a)
+mark_as_advanced(YAML_CPP_STATIC_LIBRARY)
+if(FLOQUET_STATIC_PROGRAM_RUNTIME AND NOT YAML_CPP_STATIC_LIBRARY)
+  message(STATUS "floquet: no libyaml-cpp.a; floquet keeps the shared C++ runtime")
+  set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
+endif()
+# yaml-cpp as the libraries link it: the static archive for a program whose FLOQUET_STATIC_RUNTIME
+# property is on (the property of the program being linked, not of the library), else the shared
+# library. The archive is not position-independent, so it can only go into programs.
+if(FLOQUET_STATIC_PROGRAM_RUNTIME)
+  set(FLOQUET_YAML_CPP
+    "$<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:FLOQUET_STATIC_RUNTIME>>,${YAML_CPP_STATIC_LIBRARY},yaml-cpp>>"
+    "$<INSTALL_INTERFACE:yaml-cpp>")
+else()
+  set(FLOQUET_YAML_CPP yaml-cpp)
+endif()
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)

@@ -52,6 +52,11 @@ else()
   target_link_libraries(floquet_lapack PRIVATE floquet_warnings LAPACKE::LAPACKE SLICOT::SLICOT
     LAPACK::LAPACK)
 endif()
+# With `floquet` on the static C++ runtime, a plugin that needed the shared one would load it at
+# its first use; the plugin calls nothing across its C table, so it carries its own copy.
+if(FLOQUET_STATIC_PROGRAM_RUNTIME)
+  target_link_options(floquet_lapack PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 install(TARGETS floquet_lapack LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
 
 # A program that links it also needs add_dependencies(PROGRAM floquet_lapack): the plugin is

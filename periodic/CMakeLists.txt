@@ -5,7 +5,7 @@
 add_library(floquet_yaml INTERFACE)
 add_library(floquet::yaml ALIAS floquet_yaml)
 target_include_directories(floquet_yaml INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal/include)
-target_link_libraries(floquet_yaml INTERFACE yaml-cpp Eigen3::Eigen)
+target_link_libraries(floquet_yaml INTERFACE ${FLOQUET_YAML_CPP} Eigen3::Eigen)
 
 add_library(floquet_periodic
   src/errors.cpp
@@ -19,6 +19,9 @@ add_library(floquet_periodic
   src/model_reader.cpp
   src/packed_matrices.cpp
   src/model_expressions.cpp
+  src/compiled_expression.cpp
+  src/expression_routines.cpp
+  src/expressions_linked.cpp
   src/parametric_model.cpp
   src/matrix_market.cpp
   src/input_limits.cpp
@@ -52,7 +55,8 @@ target_include_directories(floquet_periodic PUBLIC
 set_target_properties(floquet_periodic PROPERTIES EXPORT_NAME periodic POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_periodic
   PUBLIC floquet::linalg Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> yaml-cpp Threads::Threads Boost::headers muparser::muparser
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> ${FLOQUET_YAML_CPP} Threads::Threads Boost::headers
+    muparser::muparser
     $<BUILD_INTERFACE:Spectra::Spectra>)
 
 # GCC 12 reports a -Wuse-after-free false positive inside Eigen's free() as inlined into Spectra's
@@ -62,3 +66,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   set_source_files_properties(src/leading_exponents.cpp src/hill_exponents.cpp
     PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
 endif()
+
+# `floquet` links floquet_expressions_on_demand instead of muParser: its expression_api() is the
+# table of the plugin floquet_expressions.so, opened on the first expression a model file holds, so
+# that the archive's expressions_linked.o — and with it muParser, libgomp and the shared C++
+# runtime muParser needs — never enters that program (src/expression_api.hpp). A program that
+# links it also needs add_dependencies(PROGRAM floquet_expressions).
+add_library(floquet_expressions MODULE src/expression_plugin.cpp src/expression_routines.cpp)
+set_target_properties(floquet_expressions PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+  ${FLOQUET_BUILD_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(floquet_expressions PRIVATE floquet_warnings muparser::muparser)
+install(TARGETS floquet_expressions LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
+
+add_library(floquet_expressions_on_demand OBJECT src/expressions_on_demand.cpp)
+target_compile_definitions(floquet_expressions_on_demand PRIVATE
+  FLOQUET_EXPRESSION_PLUGIN_FROM_BIN="${FLOQUET_PLUGIN_DIR_FROM_BIN}/floquet_expressions.so")
+target_link_libraries(floquet_expressions_on_demand PUBLIC ${CMAKE_DL_LIBS}
+  PRIVATE floquet_linalg floquet_warnings)

@@ -17,7 +17,8 @@ prefix=$work/prefix
 fail() { echo "check_install: FAILED: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (see above)"
-for f in bin/floquet bin/aqua lib/floquet/floquet_lapack.so lib/libfloquet_periodic.a lib/cmake/floquet/floquetConfig.cmake \
+for f in bin/floquet bin/aqua lib/floquet/floquet_lapack.so lib/floquet/floquet_expressions.so \
+  lib/libfloquet_periodic.a lib/cmake/floquet/floquetConfig.cmake \
   lib/cmake/floquet/floquetConfigVersion.cmake lib/cmake/floquet/floquetTargets.cmake \
   include/floquet/exponents.hpp include/floquet/linalg/expm.hpp include/aqua/params.hpp \
   share/floquet/plot/plot_multipliers.py; do
@@ -58,6 +59,17 @@ echo "consumer vehicle_mass: $mass kg"
 check_markus_yamabe "$("$prefix/bin/floquet" exponents "$model" --json | /usr/bin/python3 -c '
 import json, sys
 for z in json.load(sys.stdin)["exponents"]: print(*z)')" "installed floquet"
+
+# Its muParser is in PREFIX/lib/floquet/floquet_expressions.so, opened on the first expression: the
+# parametric Mathieu model at a = 1/4, q = 0 is the harmonic oscillator x'' + x/4 = 0, exponents
+# ±i/2.
+"$prefix/bin/floquet" exponents examples/models/mathieu-chart.yaml --set a=0.25 --set q=0 --json |
+  /usr/bin/python3 -c '
+import json, sys
+got = sorted(complex(*z).imag for z in json.load(sys.stdin)["exponents"])
+print(f"installed floquet, parametric model: exponents {got[0]:.12g}i, {got[1]:.12g}i (exact ±0.5i)")
+sys.exit(0 if abs(got[0] + 0.5) < 1e-9 and abs(got[1] - 0.5) < 1e-9 else 1)' ||
+  fail "installed floquet: wrong exponents of the parametric model"
 
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   "$prefix/bin/floquet" exponents "$model" --plot "$work/multipliers.png" >/dev/null ||

@@ -38,5 +38,5 @@ target_include_directories(floquet_vehicle PUBLIC
 set_target_properties(floquet_vehicle PROPERTIES EXPORT_NAME vehicle POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(floquet_vehicle
   PUBLIC floquet::periodic Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> floquet::linalg yaml-cpp Boost::headers Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:floquet_warnings> $<BUILD_INTERFACE:floquet::yaml> floquet::linalg ${FLOQUET_YAML_CPP} Boost::headers Threads::Threads
           Pagmo::pagmo ${FLOQUET_NLOPT_TARGET})

@@ -33,23 +33,23 @@ double ModelExpressions::add(const EntryPlace& place, const std::string& field, 
   if (expression.find_first_not_of(" \t") == std::string::npos)
     throw InputError(source_, field, "empty expression", line);
   input_limits::check_expression(expression, source_, field, line);
-  Entry e{place, field, expression, line, std::make_unique<mu::Parser>()};
+  Entry e{place, field, expression, line, CompiledExpression()};
   double value = 0.0;
   try {
     for (std::size_t k = 0; k < names_.size(); ++k)
-      e.parser->DefineVar(names_[k], &variables_[k]);
-    e.parser->DefineConst("pi", floquet::pi);
-    e.parser->SetExpr(expression);
+      e.parser.define_variable(names_[k], &variables_[k]);
+    e.parser.define_constant("pi", floquet::pi);
+    e.parser.set(expression);
     for (std::size_t k = 0; k < names_.size(); ++k)
       variables_[k] = defaults_[k];
-    value = e.parser->Eval();
-    if (e.parser->GetNumResults() != 1)
+    value = e.parser.evaluate();
+    if (e.parser.results() != 1)
       throw InputError(source_, field, "in \"" + expression + "\": expected one value", line);
-  } catch (const mu::Parser::exception_type& error) {
+  } catch (const ExpressionError& error) {
     const std::string why =
-        error.GetCode() == mu::ecUNASSIGNABLE_TOKEN
-            ? "unknown name '" + error.GetToken() + "' (parameters: " + joined(names_) + "; and pi)"
-            : error.GetMsg();
+        error.unknown_name()
+            ? "unknown name '" + error.token() + "' (parameters: " + joined(names_) + "; and pi)"
+            : error.what();
     throw InputError(source_, field, "in \"" + expression + "\": " + why, line);
   }
   if (!std::isfinite(value))
@@ -68,7 +68,7 @@ std::vector<double> ModelExpressions::evaluate(const std::vector<double>& values
     for (std::size_t k = 0; k < names_.size(); ++k)
       variables_[k] = values[k];
     for (std::size_t k = 0; k < entries_.size(); ++k)
-      out[k] = entries_[k].parser->Eval();
+      out[k] = entries_[k].parser.evaluate();
   }
   for (std::size_t k = 0; k < entries_.size(); ++k)
     if (!std::isfinite(out[k]))

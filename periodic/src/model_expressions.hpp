@@ -4,14 +4,14 @@
 // muParser binds the variables by address and evaluates through internal buffers).
 #pragma once
 
-#include <muParser.h>
-
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
+
+#include "compiled_expression.hpp"
 
 namespace floquet::detail {
 
@@ -54,7 +54,7 @@ class ModelExpressions {
     EntryPlace place;
     std::string field, expression;
     int line = 0;
-    std::unique_ptr<mu::Parser> parser;
+    CompiledExpression parser;
   };
 
   std::string values_text(const std::vector<double>& values) const;

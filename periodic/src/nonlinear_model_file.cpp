@@ -1,7 +1,5 @@
 #include "floquet/nonlinear_model_file.hpp"
 
-#include <muParser.h>
-
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -10,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "compiled_expression.hpp"
 #include "floquet/constants.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/input_limits.hpp"
@@ -24,7 +23,7 @@ const std::string format_tag = "floquet-nonlinear/1";
 struct Evaluator {
   std::vector<double> x, u;
   double t = 0.0;
-  std::vector<mu::Parser> equations, nominal;
+  std::vector<detail::CompiledExpression> equations, nominal;
 };
 
 // The evaluators of one model, shared by every copy of its NonlinearSystem: an evaluation takes a
@@ -201,16 +200,17 @@ class NonlinearReader : public detail::YamlReader {
   }
 
   // Defines t, the parameters, pi and (with_states) the state and input variables in p.
-  static void prepare(const NonlinearModel& m, Evaluator& e, mu::Parser& p, bool with_states) {
-    p.DefineVar("t", &e.t);
+  static void prepare(const NonlinearModel& m, Evaluator& e, detail::CompiledExpression& p,
+                      bool with_states) {
+    p.define_variable("t", &e.t);
     for (const auto& [name, value] : m.parameters)
-      p.DefineConst(name, value);
-    if (!m.parameters.count("pi")) p.DefineConst("pi", floquet::pi);
+      p.define_constant(name, value);
+    if (!m.parameters.count("pi")) p.define_constant("pi", floquet::pi);
     if (!with_states) return;
     for (std::size_t i = 0; i < m.states.size(); ++i)
-      p.DefineVar(m.states[i], &e.x[i]);
+      p.define_variable(m.states[i], &e.x[i]);
     for (std::size_t i = 0; i < m.inputs.size(); ++i)
-      p.DefineVar(m.inputs[i], &e.u[i]);
+      p.define_variable(m.inputs[i], &e.u[i]);
   }
 
   // Every expression compiled and evaluated once (the nominal inputs at t = 0, the equations at
@@ -230,11 +230,11 @@ class NonlinearReader : public detail::YamlReader {
                                      line_of(input_nodes[i]["nominal"]));
       try {
         prepare(m, *e, e->nominal[i], false);
-        e->nominal[i].SetExpr(m.nominal_inputs[i]);
-        e->u[i] = e->nominal[i].Eval();
-      } catch (const mu::Parser::exception_type& error) {
+        e->nominal[i].set(m.nominal_inputs[i]);
+        e->u[i] = e->nominal[i].evaluate();
+      } catch (const detail::ExpressionError& error) {
         fail(input_nodes[i]["nominal"], field,
-             "in \"" + m.nominal_inputs[i] + "\": " + error.GetMsg());
+             "in \"" + m.nominal_inputs[i] + "\": " + error.what());
       }
       if (!std::isfinite(e->u[i]))
         fail(input_nodes[i]["nominal"], field,
@@ -248,10 +248,10 @@ class NonlinearReader : public detail::YamlReader {
       input_limits::check_expression(m.equations[k], file(), field, line_of(equation_nodes[k]));
       try {
         prepare(m, *e, e->equations[k], true);
-        e->equations[k].SetExpr(m.equations[k]);
-        value = e->equations[k].Eval();
-      } catch (const mu::Parser::exception_type& error) {
-        fail(equation_nodes[k], field, "in \"" + m.equations[k] + "\": " + error.GetMsg());
+        e->equations[k].set(m.equations[k]);
+        value = e->equations[k].evaluate();
+      } catch (const detail::ExpressionError& error) {
+        fail(equation_nodes[k], field, "in \"" + m.equations[k] + "\": " + error.what());
       }
       if (!std::isfinite(value))
         fail(equation_nodes[k], field,
@@ -273,7 +273,7 @@ class NonlinearReader : public detail::YamlReader {
         e.t = t;
         Eigen::VectorXd dx(static_cast<Eigen::Index>(e.equations.size()));
         for (std::size_t k = 0; k < e.equations.size(); ++k)
-          dx[static_cast<Eigen::Index>(k)] = e.equations[k].Eval();
+          dx[static_cast<Eigen::Index>(k)] = e.equations[k].evaluate();
         return dx;
       });
     };
@@ -283,7 +283,7 @@ class NonlinearReader : public detail::YamlReader {
           e.t = t;
           Eigen::VectorXd u(static_cast<Eigen::Index>(e.nominal.size()));
           for (std::size_t k = 0; k < e.nominal.size(); ++k)
-            u[static_cast<Eigen::Index>(k)] = e.nominal[k].Eval();
+            u[static_cast<Eigen::Index>(k)] = e.nominal[k].evaluate();
           return u;
         });
       };

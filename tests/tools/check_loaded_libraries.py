@@ -3,13 +3,17 @@
 
 - at start (ldd): no BLAS/LAPACK library and no Fortran runtime (the LAPACK routines are in the
   plugin floquet_lapack.so, opened on first use), no Open MPI (a plugin loaded under mpirun only);
+  with --static-runtime, `floquet` loads no shared C++ runtime, yaml-cpp, muParser or libgomp
+  (muParser is in the plugin floquet_expressions.so), nor does its LAPACK plugin load libstdc++;
 - the plugin itself: at most one BLAS/LAPACK library (none when OpenBLAS is linked into it);
 - at run time (LD_DEBUG=files): `--help` opens no plugin; a model whose exponents need the periodic
-  Schur form opens the LAPACK plugin once and succeeds;
+  Schur form opens the LAPACK plugin once and succeeds, and opens no expression plugin; a model
+  with expressions (--expression-model) opens the expression plugin once and succeeds;
 - a program copied away from its plugin fails on such a model with one line naming the plugin,
   exit 1, and nothing on stdout.
 
-    check_loaded_libraries.py --plugin PLUGIN --model MODEL FLOQUET AQUA
+    check_loaded_libraries.py --plugin PLUGIN --model MODEL [--expression-model MODEL
+                              --static-runtime] FLOQUET AQUA
 
 Prints what it found and exits 1 naming each failed check."""
 import argparse
@@ -24,7 +28,9 @@ import tempfile
 BLAS_LAPACK = re.compile(r"^lib(open)?blas|^liblapack|^libtmglib|^libmkl|^libblis|^libatlas")
 FORTRAN = re.compile(r"^libgfortran|^libquadmath")
 MPI = re.compile(r"^libmpi|^libopen-rte|^libopen-pal")
+CXX_RUNTIME = re.compile(r"^libstdc\+\+|^libyaml-cpp|^libmuparser|^libgomp")
 PLUGIN_NAME = "floquet_lapack.so"
+EXPRESSION_PLUGIN_NAME = "floquet_expressions.so"
 
 
 def loaded(binary):
@@ -50,28 +56,44 @@ class Checks:
             self.failures.append(what)
 
 
-def check_start(checks, program):
+def check_start(checks, program, static_runtime=False):
     names = loaded(program)
     print(f"{program}: {len(names)} libraries at start")
-    for pattern, what in ((BLAS_LAPACK, "BLAS/LAPACK"), (FORTRAN, "Fortran runtime"), (MPI, "MPI")):
+    patterns = [(BLAS_LAPACK, "BLAS/LAPACK"), (FORTRAN, "Fortran runtime"), (MPI, "MPI")]
+    if static_runtime:
+        patterns.append((CXX_RUNTIME, "shared C++ runtime, yaml-cpp, muParser or libgomp"))
+    for pattern, what in patterns:
         found = [n for n in names if pattern.search(n)]
         checks.expect(not found, f"no {what} library at start ({', '.join(found) or 'none'})")
     code, _, opened = opened_at_run_time([program, "--help"])
     checks.expect(code == 0 and not opened, f"--help opens no plugin ({', '.join(opened) or 'none'})")
 
 
-def check_plugin(checks, plugin):
+def check_plugin(checks, plugin, static_runtime=False):
     names = loaded(plugin)
     blas = [n for n in names if BLAS_LAPACK.search(n)]
     print(f"{plugin}: {len(names)} libraries; BLAS/LAPACK: {', '.join(blas) or 'linked in'}")
     checks.expect(len(blas) <= 1, "the plugin loads at most one BLAS/LAPACK library")
+    if static_runtime:
+        cxx = [n for n in names if n.startswith("libstdc++")]
+        checks.expect(not cxx, f"the plugin loads no shared C++ runtime ({', '.join(cxx) or 'none'})")
 
 
 def check_lazy_load(checks, floquet, model):
     code, out, opened = opened_at_run_time([floquet, "exponents", model, "--json"])
     plugins = [f for f in opened if f.endswith(PLUGIN_NAME)]
+    expressions = [f for f in opened if f.endswith(EXPRESSION_PLUGIN_NAME)]
     checks.expect(code == 0 and '"exponents"' in out, f"floquet exponents {model} succeeds")
     checks.expect(len(plugins) == 1, f"the run opens the LAPACK plugin once ({len(plugins)})")
+    checks.expect(not expressions, "a model without expressions opens no expression plugin")
+
+
+def check_expression_load(checks, floquet, model):
+    code, out, opened = opened_at_run_time([floquet, "exponents", model, "--json"])
+    expressions = [f for f in opened if f.endswith(EXPRESSION_PLUGIN_NAME)]
+    checks.expect(code == 0 and '"exponents"' in out, f"floquet exponents {model} succeeds")
+    checks.expect(len(expressions) == 1,
+                  f"a model with expressions opens the expression plugin once ({len(expressions)})")
 
 
 def check_missing_plugin(checks, floquet, model):
@@ -92,14 +114,19 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--model", required=True, help="a model whose exponents need LAPACK")
+    parser.add_argument("--expression-model", help="a model whose matrices hold expressions")
+    parser.add_argument("--static-runtime", action="store_true",
+                        help="floquet was linked with the static C++ runtime")
     parser.add_argument("floquet")
     parser.add_argument("aqua")
     args = parser.parse_args()
     checks = Checks()
-    for program in (args.floquet, args.aqua):
-        check_start(checks, program)
-    check_plugin(checks, args.plugin)
+    check_start(checks, args.floquet, args.static_runtime)
+    check_start(checks, args.aqua)
+    check_plugin(checks, args.plugin, args.static_runtime)
     check_lazy_load(checks, args.floquet, args.model)
+    if args.expression_model:
+        check_expression_load(checks, args.floquet, args.expression_model)
     check_missing_plugin(checks, args.floquet, args.model)
     for failure in checks.failures:
         print(f"check_loaded_libraries: FAILED: {failure}", file=sys.stderr)

@@ -6,6 +6,12 @@ target_include_directories(floquet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(floquet PRIVATE floquet::periodic floquet_lapack_on_demand floquet_cli_common
   CLI11::CLI11 floquet_warnings)
 add_dependencies(floquet floquet_lapack)
+target_link_libraries(floquet PRIVATE floquet_expressions_on_demand)
+add_dependencies(floquet floquet_expressions)
+if(FLOQUET_STATIC_PROGRAM_RUNTIME)  # the static C++ runtime and yaml-cpp (top-level CMakeLists.txt)
+  set_target_properties(floquet PROPERTIES FLOQUET_STATIC_RUNTIME ON)
+  target_link_options(floquet PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 # MPI (mpirun -np K floquet chart …) lives in the plugin floquet_mpi.so, loaded by
 # distributed_chart.cpp only under mpirun, so that no other run loads Open MPI (mpi_api.hpp). It is
 # found relative to the program, as the LAPACK plugin (lib/CMakeLists.txt).

@@ -124,9 +124,122 @@ void solve_pade_system(BasicExpmWorkspace<Eigen::MatrixXd>& w, Eigen::MatrixXd& 
         "expm: LAPACK dgesv failed on the Padé denominator (info = " + std::to_string(info) + ")");
 }
 
+// The truncated Taylor series T_m(A) = Σ_{k≤m} A^k / k! at the degrees Paterson–Stockmeyer
+// evaluates in the fewest products: m = s r from the powers A², …, A^s (s − 1 products) and r − 1
+// Horner steps in A^s. θ_m: T_m(A) = exp(A + ΔA) with ‖ΔA‖ ≤ u ‖A‖ when α_p(A) ≤ θ_m (Al-Mohy &
+// Higham 2011, Theorem 4.2; the θ_m of Higham's "Functions of Matrices", Table A.3, u = 2^-53),
+// where α_p(A) = max(d_p, d_{p+1}), d_k = ‖A^k‖₁^{1/k}, for any p with p (p − 1) ≤ m + 1; `p` is
+// the largest such p.
+struct TaylorDegree {
+  int m, s, p;
+  double theta;
+};
+constexpr TaylorDegree taylor_degrees[] = {
+    {6, 3, 3, 9.07e-3}, {9, 3, 3, 8.96e-2}, {12, 4, 4, 3.00e-1}, {16, 4, 4, 7.81e-1},
+    {20, 5, 5, 1.44},   {25, 5, 5, 2.43},   {30, 5, 6, 3.54}};
+// 1/k! for k = 0, …, 30 (the nearest doubles).
+constexpr double taylor_factorials_inverse[] = {1.0,
+                                                1.0,
+                                                0.5,
+                                                0.16666666666666666,
+                                                0.041666666666666664,
+                                                0.008333333333333333,
+                                                0.001388888888888889,
+                                                0.0001984126984126984,
+                                                2.48015873015873e-05,
+                                                2.7557319223985893e-06,
+                                                2.755731922398589e-07,
+                                                2.505210838544172e-08,
+                                                2.08767569878681e-09,
+                                                1.6059043836821613e-10,
+                                                1.1470745597729725e-11,
+                                                7.647163731819816e-13,
+                                                4.779477332387385e-14,
+                                                2.8114572543455206e-15,
+                                                1.5619206968586225e-16,
+                                                8.22063524662433e-18,
+                                                4.110317623312165e-19,
+                                                1.9572941063391263e-20,
+                                                8.896791392450574e-22,
+                                                3.8681701706306835e-23,
+                                                1.6117375710961184e-24,
+                                                6.446950284384474e-26,
+                                                2.4795962632247972e-27,
+                                                9.183689863795546e-29,
+                                                3.279889237069838e-30,
+                                                1.1309962886447718e-31,
+                                                3.7699876288159054e-33};
+
+// The Taylor degree whose bound A meets, forming A³, A⁴ and A⁵ in the workspace as the candidates
+// need them (A² is formed), or nullptr when degree 30 does not suffice either. The d_k are those of
+// the formed powers, or upper bounds from them (‖A^{a+b}‖ ≤ ‖A^a‖ ‖A^b‖); α only decreases from
+// one degree to the next, since a degree admits every p of the degrees below it.
+template <class Matrix>
+const TaylorDegree* taylor_degree(const Matrix& A, double norm, BasicExpmWorkspace<Matrix>& w) {
+  const auto one_norm = [](const Matrix& X) { return X.cwiseAbs().colwise().sum().maxCoeff(); };
+  const double a1 = norm, a2 = one_norm(w.A2);
+  multiply_into(w.A2, A, w.A3);
+  const double a3 = one_norm(w.A3);
+  double a4 = a2 * a2, a5 = 0.0;
+  const auto root = [](double x, double k) { return std::pow(x, 1.0 / k); };
+  double alpha = std::min(a1, std::max(root(a3, 3), root(std::min(a4, a3 * a1), 4)));
+  int formed = 3;
+  for (const TaylorDegree& degree : taylor_degrees) {
+    if (degree.p >= 4 && formed < 4) {
+      multiply_into(w.A2, w.A2, w.A4);
+      a4 = one_norm(w.A4);
+      alpha = std::min(alpha, std::max(root(a4, 4), root(std::min(a4 * a1, a3 * a2), 5)));
+      formed = 4;
+    }
+    if (degree.p >= 5 && formed < 5) {
+      multiply_into(w.A4, A, w.A5);
+      a5 = one_norm(w.A5);
+      const double a6 = std::min({a4 * a2, a5 * a1, a3 * a3});
+      alpha = std::min(alpha, std::max(root(a5, 5), root(a6, 6)));
+      formed = 5;
+    }
+    if (degree.p == 6) {
+      const double a6 = std::min({a4 * a2, a5 * a1, a3 * a3});
+      alpha = std::min(alpha, std::max(root(a6, 6), root(std::min(a5 * a2, a4 * a3), 7)));
+    }
+    if (alpha <= degree.theta) return &degree;
+  }
+  return nullptr;
+}
+
+// result = T_m(A) for the chosen degree, from the powers taylor_degree() formed: with
+// B_k = Σ_{j<s} A^j / (s k + j)!, T_m = B_0 + A^s (B_1 + A^s (… (B_{r−1} + A^s / m!))).
+template <class Matrix>
+void taylor_series(const Matrix& A, const TaylorDegree& degree, Matrix& result,
+                   BasicExpmWorkspace<Matrix>& w) {
+  const double* c = taylor_factorials_inverse;
+  const Matrix* powers[] = {nullptr, &A, &w.A2, &w.A3, &w.A4, &w.A5};
+  const int s = degree.s, r = degree.m / degree.s;
+  // X += B_k (B_k's identity term on the diagonal).
+  const auto add_block = [&](Matrix& X, int k) {
+    const double* b = c + s * k;
+    if (s == 3)
+      X.noalias() += b[1] * A + b[2] * w.A2;
+    else if (s == 4)
+      X.noalias() += b[1] * A + b[2] * w.A2 + b[3] * w.A3;
+    else
+      X.noalias() += b[1] * A + b[2] * w.A2 + b[3] * w.A3 + b[4] * w.A4;
+    X.diagonal().array() += b[0];
+  };
+  w.T = c[degree.m] * *powers[s];
+  add_block(w.T, r - 1);
+  for (int k = r - 2; k >= 0; --k) {
+    multiply_into(*powers[s], w.T, w.U);
+    w.T.swap(w.U);
+    add_block(w.T, k);
+  }
+  result.swap(w.T);
+}
+
 // expm_into() for any Eigen matrix type.
 template <class Matrix>
-ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix>& w) {
+ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix>& w,
+                   ExpmApproximant approximant = ExpmApproximant::pade) {
   if (A_in.rows() != A_in.cols()) throw std::invalid_argument("expm: matrix is not square");
   const Eigen::Index n = A_in.rows();
   ExpmInfo info;
@@ -139,6 +252,14 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
 
   const Matrix* A = &A_in;
   multiply_into(A_in, A_in, w.A2);
+  const bool try_taylor = approximant == ExpmApproximant::taylor ||
+                          (approximant == ExpmApproximant::automatic && n <= taylor_size_limit);
+  if (try_taylor)
+    if (const TaylorDegree* degree = taylor_degree(A_in, norm, w)) {
+      info.taylor_degree = degree->m;
+      taylor_series(A_in, *degree, result, w);
+      return info;
+    }
   const DegreeChoice choice = small_norm_degree(norm, w);
   if (choice.degree > 0) {
     const double* b = choice.degree == 3   ? b3
@@ -201,8 +322,9 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
 
 }  // namespace
 
-ExpmInfo expm_into(const Eigen::MatrixXd& A, Eigen::MatrixXd& result, ExpmWorkspace& workspace) {
-  return pade_expm(A, result, workspace);
+ExpmInfo expm_into(const Eigen::MatrixXd& A, Eigen::MatrixXd& result, ExpmWorkspace& workspace,
+                   ExpmApproximant approximant) {
+  return pade_expm(A, result, workspace, approximant);
 }
 
 template <int N>

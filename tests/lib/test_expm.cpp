@@ -17,6 +17,12 @@ double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / b.norm();
 }
 
+using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+
+Eigen::MatrixXd extended_precision_exponential(const Eigen::MatrixXd& A) {
+  return LongMatrix(A.cast<long double>()).exp().cast<double>();
+}
+
 // exp(θ [[a, b], [−b, a]]) = e^{aθ} [[cos bθ, sin bθ], [−sin bθ, cos bθ]].
 Eigen::MatrixXd rotation_exponential(double a, double b, double theta) {
   Eigen::MatrixXd E(2, 2);
@@ -78,7 +84,8 @@ TEST(Expm, EveryPadeDegreeAgreesWithAnIndependentImplementation) {
   for (const Eigen::Index n : {7, 40})
     for (const auto& [c, degree] : cases) {
       const Eigen::MatrixXd A = near_permutation(n, c, rng);
-      const auto info = floquet::linalg::expm_into(A, result, workspace);
+      const auto info =
+          floquet::linalg::expm_into(A, result, workspace, floquet::linalg::ExpmApproximant::pade);
       EXPECT_EQ(info.pade_degree, degree) << "n " << n << ", c " << c;
       EXPECT_EQ(info.squarings > 0, A.cwiseAbs().colwise().sum().maxCoeff() > 5.371920351148152)
           << "n " << n << ", c " << c;
@@ -112,15 +119,84 @@ TEST(Expm, DegreeFromThePowersSavesProductsWithoutLosingAccuracy) {
   for (const Eigen::MatrixXd& A : matrices) {
     const double norm = A.cwiseAbs().colwise().sum().maxCoeff();
     const int by_norm = norm <= 0.254 ? 5 : norm <= 0.9504 ? 7 : norm <= 2.0978 ? 9 : 13;
-    const auto info = floquet::linalg::expm_into(A, result, workspace);
+    const auto info =
+        floquet::linalg::expm_into(A, result, workspace, floquet::linalg::ExpmApproximant::pade);
     EXPECT_LE(info.pade_degree, by_norm) << "n " << A.rows() << ", norm " << norm;
     lower += info.pade_degree < by_norm;
-    using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
-    const Eigen::MatrixXd reference = LongMatrix(A.cast<long double>()).exp().cast<double>();
+    const Eigen::MatrixXd reference = extended_precision_exponential(A);
     EXPECT_LT(relative_error(result, reference), 2e-15 * std::sqrt(double(A.rows())))
         << "n " << A.rows() << ", norm " << norm << ", degree " << info.pade_degree;
   }
   EXPECT_EQ(lower, static_cast<int>(matrices.size()));  // each one a degree lower at least
+}
+
+TEST(Expm, EveryTaylorDegreeAgreesWithAnExtendedPrecisionReference) {
+  // Norms between consecutive θ_m select each degree (every ‖A^k‖₁^{1/k} within 5 % of c), at
+  // n = 7 (Eigen's products), 40 and 200 (OpenBLAS); the reference is the Padé algorithm in long
+  // double. Beyond θ_30 = 3.54 the Padé approximant takes over.
+  std::mt19937 rng(2025);
+  floquet::linalg::ExpmWorkspace workspace;
+  Eigen::MatrixXd result;
+  const std::vector<std::pair<double, int>> cases{{0.005, 6}, {0.05, 9}, {0.2, 12}, {0.5, 16},
+                                                  {1.1, 20},  {2.0, 25}, {3.0, 30}, {4.0, 0}};
+  for (const Eigen::Index n : {7, 40, 200})
+    for (const auto& [c, degree] : cases) {
+      const Eigen::MatrixXd A = near_permutation(n, c, rng);
+      const auto info = floquet::linalg::expm_into(A, result, workspace);
+      EXPECT_EQ(info.taylor_degree, degree) << "n " << n << ", c " << c;
+      EXPECT_EQ(info.pade_degree, degree == 0 ? 13 : 0) << "n " << n << ", c " << c;
+      EXPECT_LT(relative_error(result, extended_precision_exponential(A)),
+                4e-16 * std::sqrt(double(n)) * std::max(1.0, c))
+          << "n " << n << ", c " << c << ", degree " << degree;
+    }
+}
+
+TEST(Expm, TaylorDegreeFromThePowersOfRandomMatrices) {
+  // Random dense matrices, whose powers shrink faster than ‖A‖₁^k: the Taylor degree is at most
+  // the one ‖A‖₁ alone would select, and the error a few ulps.
+  std::mt19937 rng(2026);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  floquet::linalg::ExpmWorkspace workspace;
+  Eigen::MatrixXd result;
+  const double theta[] = {9.07e-3, 8.96e-2, 3.00e-1, 7.81e-1, 1.44, 2.43, 3.54};
+  const int degrees[] = {6, 9, 12, 16, 20, 25, 30};
+  int lower = 0, count = 0;
+  for (const Eigen::Index n : {7, 40, 200})
+    for (const double norm : {0.42, 2.0, 3.4}) {
+      Eigen::MatrixXd A(n, n);
+      for (Eigen::Index k = 0; k < A.size(); ++k)
+        A.data()[k] = normal(rng);
+      A *= norm / A.cwiseAbs().colwise().sum().maxCoeff();
+      int by_norm = 0;
+      for (int k = 6; k >= 0; --k)
+        if (norm <= theta[k]) by_norm = degrees[k];
+      const auto info = floquet::linalg::expm_into(A, result, workspace);
+      EXPECT_GT(info.taylor_degree, 0) << "n " << n << ", norm " << norm;
+      EXPECT_LE(info.taylor_degree, by_norm) << "n " << n << ", norm " << norm;
+      lower += info.taylor_degree < by_norm;
+      ++count;
+      EXPECT_LT(relative_error(result, extended_precision_exponential(A)),
+                2e-15 * std::sqrt(double(n)))
+          << "n " << n << ", norm " << norm << ", degree " << info.taylor_degree;
+    }
+  EXPECT_GE(lower, count - 3);  // the powers save a degree, except on the smallest matrices
+}
+
+TEST(Expm, TaylorSeriesStopsAtTheSizeLimitUnlessAsked) {
+  // Above taylor_size_limit the automatic choice is Padé (its solve is then about as cheap as the
+  // Taylor series' extra products); ExpmApproximant::taylor keeps the series, and both agree.
+  const Eigen::Index n = floquet::linalg::taylor_size_limit + 1;
+  std::mt19937 rng(11);
+  const Eigen::MatrixXd A = near_permutation(n, 0.5, rng);
+  floquet::linalg::ExpmWorkspace workspace;
+  Eigen::MatrixXd automatic, taylor;
+  const auto a = floquet::linalg::expm_into(A, automatic, workspace);
+  const auto t =
+      floquet::linalg::expm_into(A, taylor, workspace, floquet::linalg::ExpmApproximant::taylor);
+  EXPECT_EQ(a.taylor_degree, 0);
+  EXPECT_EQ(a.pade_degree, 7);
+  EXPECT_EQ(t.taylor_degree, 16);
+  EXPECT_LT(relative_error(taylor, automatic), 1e-14);
 }
 
 // The fixed-size instantiation (N = 2, 3, 4) against the dynamic-size one and Eigen's
@@ -136,7 +212,8 @@ void expect_fixed_size_agrees(std::mt19937& rng) {
       A.data()[k] = normal(rng);
     A *= norm / A.cwiseAbs().colwise().sum().maxCoeff();
     Eigen::MatrixXd dynamic;
-    const auto a = floquet::linalg::expm_into(Eigen::MatrixXd(A), dynamic, dynamic_workspace);
+    const auto a = floquet::linalg::expm_into(Eigen::MatrixXd(A), dynamic, dynamic_workspace,
+                                              floquet::linalg::ExpmApproximant::pade);
     const auto b = floquet::linalg::expm_into(A, fixed, fixed_workspace);
     EXPECT_EQ(a.pade_degree, b.pade_degree) << "N " << N << ", norm " << norm;
     EXPECT_EQ(a.squarings, b.squarings) << "N " << N << ", norm " << norm;

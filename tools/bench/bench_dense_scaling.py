@@ -5,7 +5,13 @@ models of growing n, against the whole scipy n-pass process users run today
 the same run.
 
     tools/bench/bench_dense_scaling.py [--bin build/bin] [--sizes 12,25,50,100,200] [--runs 5]
-                                       [--seed 1] [--keep DIR]
+                                       [--seed 1] [--keep DIR] [--floquet-env clean|caller]
+
+Both processes, and the product of the floor, run in the same environment: the caller's without
+OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE. The development machine sets OPENBLAS_CORETYPE=Haswell,
+which on its AVX-512 CPU (AMD EPYC) keeps OpenBLAS off the kernels it would pick itself (Cooperlake:
+at n = 200 the floquet run took 466 ms with the setting and 372 ms without) and slows numpy.
+`--floquet-env caller` runs floquet with the caller's settings, the scipy baseline still without.
 
 The models: A(t) = A0 + sum_{k=1..3} E_k cos(k w t) + D_k sin(k w t), period 3 s, with A0 and the
 harmonics drawn from a seeded normal distribution (A0 ~ N(0, 1/n) - 0.3 I, E_k, D_k ~ N(0, 1/n) / k),
@@ -88,7 +94,7 @@ def medians(command, runs, env=None):
             results[-1][2])
 
 
-def product_seconds(n):
+def product_seconds(n, env):
     """One n x n product with numpy's matmul (OpenBLAS dgemm) on one thread."""
     code = f"""
 import time, numpy as np
@@ -101,7 +107,7 @@ for _ in range(5):
         c = a @ b
     best = min(best, (time.perf_counter() - t) / reps)
 print(best)"""
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    env = dict(env, OPENBLAS_NUM_THREADS="1")
     return float(subprocess.run(["/usr/bin/python3", "-c", code], check=True, env=env,
                                 capture_output=True, text=True).stdout)
 
@@ -111,25 +117,28 @@ def exponents(output):
     return sorted(values, key=lambda z: (round(z.real, 6), z.imag))
 
 
-def bench(n, args, folder, baseline_env):
+def bench(n, args, folder, baseline_env, floquet_env):
     yaml_path, json_path = write_model(folder, n, args.seed)
     floquet = [str(pathlib.Path(args.bin) / "floquet"), "exponents", str(yaml_path), "--json"]
     # Below n = 100 a floquet process takes milliseconds, and a 5-run median moved by a fifth
     # between runs of the benchmark; 15 runs cost well under a second. The scipy process at
     # n = 200 took 24 to 37 s in runs of the same day, so its median is of 3 runs there.
-    f_wall, f_cpu, f_out = medians(floquet, args.runs if n >= 100 else max(args.runs, 15))
+    f_wall, f_cpu, f_out = medians(floquet, args.runs if n >= 100 else max(args.runs, 15),
+                                   floquet_env)
     scipy = ["/usr/bin/python3", str(HERE / "scipy_npass.py"), str(json_path), "1"]
     s_wall, _, s_out = medians(scipy, min(args.runs, 3) if n >= 100 else args.runs, baseline_env)
     ours, theirs = exponents(f_out), exponents(s_out)
     difference = max(abs(a - b) for a, b in zip(ours, theirs))
     steps = json.loads(f_out)["steps"]
-    product = product_seconds(n)
+    product = product_seconds(n, baseline_env)
     fixed = max(steps // 2, 8)
     # Small models: a step costs microseconds, so the difference needs many runs to rise above
     # the noise of whole processes.
     repeats = args.runs if n >= 50 else max(args.runs, 31)
-    t_single = medians(floquet + ["--steps", str(fixed), "--allow-unconverged"], repeats)[0]
-    t_double = medians(floquet + ["--steps", str(2 * fixed), "--allow-unconverged"], repeats)[0]
+    t_single = medians(floquet + ["--steps", str(fixed), "--allow-unconverged"], repeats,
+                       floquet_env)[0]
+    t_double = medians(floquet + ["--steps", str(2 * fixed), "--allow-unconverged"], repeats,
+                       floquet_env)[0]
     per_step = (t_double - t_single) / (3 * fixed) / product
     print(f"| {n} | {f_wall:.3f} | {f_cpu / f_wall:.2f} | {s_wall:.2f} | {s_wall / f_wall:.0f}x | "
           f"{difference:.1e} | {steps} | {product * 1e6:.1f} | {f_wall / (steps * product):.1f} | "
@@ -143,11 +152,14 @@ def main():
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--keep", help="write the models into this folder and keep them")
+    parser.add_argument("--floquet-env", choices=("clean", "caller"), default="clean",
+                        help="floquet without the OPENBLAS_* settings (as the baseline) or with them")
     args = parser.parse_args()
     # As in bench_process.py: the OPENBLAS_* settings of the development machine slow numpy, so
-    # the baseline runs without them (its best conditions).
+    # the baseline runs without them (its best conditions), and so does floquet unless asked.
     baseline_env = {k: v for k, v in os.environ.items()
                     if k not in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")}
+    floquet_env = baseline_env if args.floquet_env == "clean" else None
     print("| n | floquet (s) | cpu/wall | scipy n-pass (s) | ratio | max difference (1/s) | steps "
           "| product (us) | floquet / floor | products per step |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
@@ -155,7 +167,7 @@ def main():
         folder = args.keep or scratch
         pathlib.Path(folder).mkdir(parents=True, exist_ok=True)
         for n in (int(s) for s in args.sizes.split(",")):
-            bench(n, args, folder, baseline_env)
+            bench(n, args, folder, baseline_env, floquet_env)
     return 0
 
 

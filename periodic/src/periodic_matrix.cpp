@@ -156,19 +156,46 @@ PeriodicMatrix PeriodicMatrix::callable(double period, Eigen::Index rows, Eigen:
   return p;
 }
 
+// mean + Σ_k cos(k φ) C_k + sin(k φ) S_k, three harmonics per pass over `out`: each pass reads
+// its six coefficient matrices once and `out` once (at n = 50, one pass per matrix made the
+// evaluation a tenth of a Magnus-6 step).
+void PeriodicMatrix::evaluate_series(double phase, Eigen::MatrixXd& out) const {
+  const auto c = [&](const Harmonic& h) { return std::cos(h.order * phase); };
+  const auto s = [&](const Harmonic& h) { return std::sin(h.order * phase); };
+  std::size_t k = 0;
+  const std::size_t count = terms_.size();
+  if (count == 0) {
+    out = mean_term_;
+    return;
+  }
+  {  // the first pass also copies the mean
+    const Harmonic& a = terms_[0];
+    if (count >= 3) {
+      const Harmonic &b = terms_[1], &d = terms_[2];
+      out = mean_term_ + c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos +
+            s(d) * d.sin;
+      k = 3;
+    } else {
+      out = mean_term_ + c(a) * a.cos + s(a) * a.sin;
+      k = 1;
+    }
+  }
+  for (; k + 3 <= count; k += 3) {
+    const Harmonic &a = terms_[k], &b = terms_[k + 1], &d = terms_[k + 2];
+    out.noalias() +=
+        c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos + s(d) * d.sin;
+  }
+  for (; k < count; ++k)
+    out.noalias() += c(terms_[k]) * terms_[k].cos + s(terms_[k]) * terms_[k].sin;
+}
+
 void PeriodicMatrix::evaluate(double t, Eigen::MatrixXd& out) const {
   const double r = reduce(t, period_);
   switch (form_) {
     case Form::harmonic:
     case Form::sampled:
       if (has_series_) {
-        out = mean_term_;
-        const double phase = angular_frequency() * r;
-        for (const Harmonic& h : terms_) {
-          const double angle = h.order * phase;
-          out.noalias() += std::cos(angle) * h.cos;
-          out.noalias() += std::sin(angle) * h.sin;
-        }
+        evaluate_series(angular_frequency() * r, out);
       } else {
         const std::size_t N = samples_.size();
         std::size_t j = static_cast<std::size_t>(std::floor(r / period_ * static_cast<double>(N)));

@@ -86,6 +86,7 @@ class PeriodicMatrix {
 
  private:
   Eigen::MatrixXd integrate_mean() const;
+  void evaluate_series(double phase, Eigen::MatrixXd& out) const;
 
   double period_ = 1.0;
   Eigen::Index rows_ = 0, cols_ = 0;

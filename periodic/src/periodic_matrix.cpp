@@ -158,7 +158,9 @@ PeriodicMatrix PeriodicMatrix::callable(double period, Eigen::Index rows, Eigen:
 
 // mean + Σ_k cos(k φ) C_k + sin(k φ) S_k, three harmonics per pass over `out`: each pass reads
 // its six coefficient matrices once and `out` once (at n = 50, one pass per matrix made the
-// evaluation a tenth of a Magnus-6 step).
+// evaluation a tenth of a Magnus-6 step). Each entry is summed left to right, term by term, in
+// the order one pass per matrix summed it (`out = out + a + b`, not `out += a + b`, which adds
+// a + b first), so the values are the same to the bit.
 void PeriodicMatrix::evaluate_series(double phase, Eigen::MatrixXd& out) const {
   const auto c = [&](const Harmonic& h) { return std::cos(h.order * phase); };
   const auto s = [&](const Harmonic& h) { return std::sin(h.order * phase); };
@@ -182,11 +184,11 @@ void PeriodicMatrix::evaluate_series(double phase, Eigen::MatrixXd& out) const {
   }
   for (; k + 3 <= count; k += 3) {
     const Harmonic &a = terms_[k], &b = terms_[k + 1], &d = terms_[k + 2];
-    out.noalias() +=
-        c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos + s(d) * d.sin;
+    out = out + c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos +
+          s(d) * d.sin;
   }
   for (; k < count; ++k)
-    out.noalias() += c(terms_[k]) * terms_[k].cos + s(terms_[k]) * terms_[k].sin;
+    out = out + c(terms_[k]) * terms_[k].cos + s(terms_[k]) * terms_[k].sin;
 }
 
 void PeriodicMatrix::evaluate(double t, Eigen::MatrixXd& out) const {

@@ -42,6 +42,29 @@ TEST(PeriodicMatrix, HarmonicEvaluationAndPeriodicity) {
   EXPECT_DOUBLE_EQ(A.mean_trace(), 5.0);
 }
 
+// The series is summed three harmonics per pass; every entry must still be the left-to-right
+// sum mean + c₁C₁ + s₁S₁ + c₂C₂ + … to the bit, for any number of harmonics (1 to 7: a first pass
+// of one or three, full passes of three, a tail of one or two).
+TEST(PeriodicMatrix, HarmonicSeriesIsSummedTermByTermForAnyCount) {
+  const double P = 1.7;
+  for (int count = 0; count <= 7; ++count) {
+    std::vector<Harmonic> terms;
+    for (int k = 1; k <= count; ++k)
+      terms.push_back({k, Eigen::MatrixXd::Random(6, 6) / k, Eigen::MatrixXd::Random(6, 6) / k});
+    const Eigen::MatrixXd mean = Eigen::MatrixXd::Random(6, 6);
+    const auto A = PeriodicMatrix::harmonic(P, mean, terms);
+    for (const double t : {0.0, 0.41, 1.33}) {
+      Eigen::MatrixXd expected = mean;
+      const double phase = 2.0 * pi / P * t;
+      for (const Harmonic& h : terms) {
+        expected += std::cos(h.order * phase) * h.cos;
+        expected += std::sin(h.order * phase) * h.sin;
+      }
+      EXPECT_EQ(A(t), expected) << count << " harmonics, t = " << t;
+    }
+  }
+}
+
 TEST(PeriodicMatrix, TrigonometricSamplesInterpolateExactly) {
   for (int N : {5, 6, 8}) {
     SCOPED_TRACE(N);

@@ -76,10 +76,16 @@ option(FLOQUET_STATIC_PROGRAM_RUNTIME "Link floquet with the static C++ runtime 
 if(FLOQUET_SANITIZE OR FLOQUET_SANITIZE_THREAD OR FLOQUET_LIBFUZZER)
   set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
 endif()
-find_library(YAML_CPP_STATIC_LIBRARY NAMES libyaml-cpp.a)
+# The archive beside the shared library the yaml-cpp package found, so that both are one version.
+get_target_property(yaml_cpp_shared yaml-cpp LOCATION)
+get_filename_component(yaml_cpp_dir "${yaml_cpp_shared}" DIRECTORY)
+find_library(YAML_CPP_STATIC_LIBRARY NAMES libyaml-cpp.a HINTS "${yaml_cpp_dir}" NO_DEFAULT_PATH)
 mark_as_advanced(YAML_CPP_STATIC_LIBRARY)
-if(FLOQUET_STATIC_PROGRAM_RUNTIME AND NOT YAML_CPP_STATIC_LIBRARY)
-  message(STATUS "floquet: no libyaml-cpp.a; floquet keeps the shared C++ runtime")
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-static-libstdc++;-static-libgcc" FLOQUET_HAS_STATIC_LIBSTDCXX)
+if(FLOQUET_STATIC_PROGRAM_RUNTIME AND NOT (YAML_CPP_STATIC_LIBRARY AND FLOQUET_HAS_STATIC_LIBSTDCXX))
+  message(STATUS "floquet: no libyaml-cpp.a beside ${yaml_cpp_shared} or no static libstdc++; "
+    "floquet keeps the shared C++ runtime")
   set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
 endif()
 # yaml-cpp as the libraries link it: the static archive for a program whose FLOQUET_STATIC_RUNTIME

@@ -213,12 +213,17 @@ floquet_mark_slow(cli Cli.ExponentsPlotWritesAPngAndKeepsStdout)
 # Issue 16 item 14: the programs load no BLAS/LAPACK and no Open MPI at start; the LAPACK plugin is
 # opened when a run first needs it, and a program without it fails with one clear line. Issue 18:
 # `floquet` loads no shared C++ runtime and opens the muParser plugin only for expressions.
+# (A list, not a generator expression: an empty one would reach the script as an argument "".)
+set(static_runtime_flag "")
+if(FLOQUET_STATIC_PROGRAM_RUNTIME)
+  set(static_runtime_flag --static-runtime)
+endif()
 add_test(NAME Startup.LapackLoadedOnFirstUse
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_loaded_libraries.py
     --plugin $<TARGET_FILE:floquet_lapack>
     --model ${PROJECT_SOURCE_DIR}/examples/models/markus-yamabe.yaml
     --expression-model ${PROJECT_SOURCE_DIR}/examples/models/mathieu-chart.yaml
-    $<$<BOOL:${FLOQUET_STATIC_PROGRAM_RUNTIME}>:--static-runtime>
+    ${static_runtime_flag}
     $<TARGET_FILE:floquet> $<TARGET_FILE:aqua>)
 set_tests_properties(Startup.LapackLoadedOnFirstUse PROPERTIES LABELS cli)
 

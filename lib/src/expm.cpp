@@ -85,14 +85,15 @@ struct DegreeChoice {
 // θ_m. On the Magnus steps of a random dense model (n = 200) ℓ would reject degree 5 for degree 7,
 // whose exponents agree with degree 5's to 7e-15.
 template <class Matrix>
-DegreeChoice small_norm_degree(double norm, BasicExpmWorkspace<Matrix>& w) {
+DegreeChoice small_norm_degree(double norm, BasicExpmWorkspace<Matrix>& w, bool a4_formed) {
   const auto one_norm = [](const Matrix& X) { return X.cwiseAbs().colwise().sum().maxCoeff(); };
+  const int formed = a4_formed ? 2 : 1;
   const double a2 = one_norm(w.A2);
-  if (std::min(norm, std::sqrt(a2)) <= theta3) return {3, 1};
+  if (std::min(norm, std::sqrt(a2)) <= theta3) return {3, formed};
   // d_2 beyond 2θ13: degree 13, as Higham (2005) chooses (a nilpotent-like A with tiny A⁴ could
   // take a lower degree, at the price of two products here for every other A).
-  if (std::sqrt(a2) > 2.0 * theta13) return {0, 1};
-  multiply_into(w.A2, w.A2, w.A4);
+  if (std::sqrt(a2) > 2.0 * theta13) return {0, formed};
+  if (!a4_formed) multiply_into(w.A2, w.A2, w.A4);
   const double a4 = one_norm(w.A4);
   const double eta5 = std::min(norm, std::max(std::pow(a4, 0.25), std::pow(a4 * a2, 1.0 / 6.0)));
   if (eta5 <= theta5) return {5, 2};
@@ -127,17 +128,20 @@ void solve_pade_system(BasicExpmWorkspace<Eigen::MatrixXd>& w, Eigen::MatrixXd& 
 // The truncated Taylor series T_m(A) = Σ_{k≤m} A^k / k! at the degrees Paterson–Stockmeyer
 // evaluates in the fewest products: m = s r from the powers A², …, A^s (s − 1 products) and r − 1
 // Horner steps in A^s. θ_m: T_m(A) = exp(A + ΔA) with ‖ΔA‖ ≤ u ‖A‖ when α_p(A) ≤ θ_m (Al-Mohy &
-// Higham 2011, Theorem 4.2; the θ_m of Higham's "Functions of Matrices", Table A.3, u = 2^-53),
-// where α_p(A) = max(d_p, d_{p+1}), d_k = ‖A^k‖₁^{1/k}, for any p with p (p − 1) ≤ m + 1; `p` is
-// the largest such p.
+// Higham 2011, Theorem 4.2), where α_p(A) = max(d_p, d_{p+1}), d_k = ‖A^k‖₁^{1/k}, for any p with
+// p (p − 1) ≤ m + 1; `p` is the largest such p. θ_m is the root of h̃_{m+1}(θ)/θ = u = 2^-53, with
+// h̃ the series of |coefficients| of log(e^{−x} T_m(x)) (their §3), computed to 60 digits with
+// mpmath and rounded down (Higham and Al-Mohy's three-digit values, "Computing matrix functions",
+// Acta Numerica 2010, Table A.3, are within 0.1 % and rounded up).
 struct TaylorDegree {
   int m, s, p;
   double theta;
 };
-constexpr TaylorDegree taylor_degrees[] = {
-    {6, 3, 3, 9.07e-3}, {9, 3, 3, 8.96e-2}, {12, 4, 4, 3.00e-1}, {16, 4, 4, 7.81e-1},
-    {20, 5, 5, 1.44},   {25, 5, 5, 2.43},   {30, 5, 6, 3.54}};
-// 1/k! for k = 0, …, 30 (the nearest doubles).
+constexpr TaylorDegree taylor_degrees[] = {{6, 3, 3, 9.0656564e-3},  {9, 3, 3, 8.9577602e-2},
+                                           {12, 4, 4, 2.9961589e-1}, {16, 4, 4, 7.8028742e-1},
+                                           {20, 5, 5, 1.4382525},    {25, 5, 5, 2.4285825},
+                                           {30, 5, 6, 3.5396663}};
+// 1/k! for k = 0, …, 30, each the double nearest the exact fraction.
 constexpr double taylor_factorials_inverse[] = {1.0,
                                                 1.0,
                                                 0.5,
@@ -161,50 +165,60 @@ constexpr double taylor_factorials_inverse[] = {1.0,
                                                 4.110317623312165e-19,
                                                 1.9572941063391263e-20,
                                                 8.896791392450574e-22,
-                                                3.8681701706306835e-23,
+                                                3.868170170630684e-23,
                                                 1.6117375710961184e-24,
                                                 6.446950284384474e-26,
-                                                2.4795962632247972e-27,
+                                                2.4795962632247976e-27,
                                                 9.183689863795546e-29,
                                                 3.279889237069838e-30,
-                                                1.1309962886447718e-31,
+                                                1.1309962886447716e-31,
                                                 3.7699876288159054e-33};
 
 // The Taylor degree whose bound A meets, forming A³, A⁴ and A⁵ in the workspace as the candidates
-// need them (A² is formed), or nullptr when degree 30 does not suffice either. The d_k are those of
-// the formed powers, or upper bounds from them (‖A^{a+b}‖ ≤ ‖A^a‖ ‖A^b‖); α only decreases from
-// one degree to the next, since a degree admits every p of the degrees below it.
+// need them (A² is formed); `degree` nullptr when degree 30 does not suffice either, and at once
+// when d₂ is beyond 2θ_30 (then no power is formed: most such A need the Padé algorithm's
+// scaling). The d_k are those of the formed powers, or upper bounds from them (‖A^{a+b}‖ ≤
+// ‖A^a‖ ‖A^b‖); α only decreases from one degree to the next, since a degree admits every p of
+// the degrees below it.
+struct TaylorChoice {
+  const TaylorDegree* degree = nullptr;
+  bool a4_formed = false;  // for the Padé algorithm when `degree` is nullptr
+};
+
 template <class Matrix>
-const TaylorDegree* taylor_degree(const Matrix& A, double norm, BasicExpmWorkspace<Matrix>& w) {
+TaylorChoice taylor_degree(const Matrix& A, double norm, BasicExpmWorkspace<Matrix>& w) {
   const auto one_norm = [](const Matrix& X) { return X.cwiseAbs().colwise().sum().maxCoeff(); };
+  const auto root = [](double x, double k) { return std::pow(x, 1.0 / k); };
+  TaylorChoice choice;
   const double a1 = norm, a2 = one_norm(w.A2);
+  if (std::sqrt(a2) > 2.0 * taylor_degrees[std::size(taylor_degrees) - 1].theta) return choice;
   multiply_into(w.A2, A, w.A3);
   const double a3 = one_norm(w.A3);
-  double a4 = a2 * a2, a5 = 0.0;
-  const auto root = [](double x, double k) { return std::pow(x, 1.0 / k); };
+  double a4 = a2 * a2, a5 = 0.0, a6 = 0.0;
+  bool a5_formed = false;
   double alpha = std::min(a1, std::max(root(a3, 3), root(std::min(a4, a3 * a1), 4)));
-  int formed = 3;
   for (const TaylorDegree& degree : taylor_degrees) {
-    if (degree.p >= 4 && formed < 4) {
+    if (degree.p >= 4 && !choice.a4_formed) {
       multiply_into(w.A2, w.A2, w.A4);
       a4 = one_norm(w.A4);
       alpha = std::min(alpha, std::max(root(a4, 4), root(std::min(a4 * a1, a3 * a2), 5)));
-      formed = 4;
+      choice.a4_formed = true;
     }
-    if (degree.p >= 5 && formed < 5) {
+    if (degree.p >= 5 && !a5_formed) {
       multiply_into(w.A4, A, w.A5);
       a5 = one_norm(w.A5);
-      const double a6 = std::min({a4 * a2, a5 * a1, a3 * a3});
+      a5_formed = true;
+      a6 = std::min({a4 * a2, a5 * a1, a3 * a3});  // a bound of ‖A⁶‖
       alpha = std::min(alpha, std::max(root(a5, 5), root(a6, 6)));
-      formed = 5;
     }
-    if (degree.p == 6) {
-      const double a6 = std::min({a4 * a2, a5 * a1, a3 * a3});
+    if (degree.p == 6)
       alpha = std::min(alpha, std::max(root(a6, 6), root(std::min(a5 * a2, a4 * a3), 7)));
+    if (alpha <= degree.theta) {
+      choice.degree = &degree;
+      return choice;
     }
-    if (alpha <= degree.theta) return &degree;
   }
-  return nullptr;
+  return choice;
 }
 
 // result = T_m(A) for the chosen degree, from the powers taylor_degree() formed: with
@@ -236,67 +250,54 @@ void taylor_series(const Matrix& A, const TaylorDegree& degree, Matrix& result,
   result.swap(w.T);
 }
 
-// expm_into() for any Eigen matrix type.
+// The even and odd parts of r_13(A / 2^s) (Higham 2005) into w.V and w.U; returns s. `result` is
+// scratch for the scaled A; the powers in the workspace (A², and A⁴, A⁶ as `choice` formed them)
+// are scaled with it.
 template <class Matrix>
-ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix>& w,
-                   ExpmApproximant approximant = ExpmApproximant::pade) {
-  if (A_in.rows() != A_in.cols()) throw std::invalid_argument("expm: matrix is not square");
-  const Eigen::Index n = A_in.rows();
-  ExpmInfo info;
-  if (n == 0) {
-    if constexpr (Matrix::RowsAtCompileTime == Eigen::Dynamic) result.resize(0, 0);
-    return info;
-  }
-  const double norm = A_in.cwiseAbs().colwise().sum().maxCoeff();
-  if (!std::isfinite(norm)) throw std::invalid_argument("expm: matrix has non-finite entries");
-
+int degree13_parts(const Matrix& A_in, double norm, const DegreeChoice& choice, Matrix& result,
+                   BasicExpmWorkspace<Matrix>& w) {
+  const int squarings = std::max(0, static_cast<int>(std::ceil(std::log2(norm / theta13))));
   const Matrix* A = &A_in;
-  multiply_into(A_in, A_in, w.A2);
-  const bool try_taylor = approximant == ExpmApproximant::taylor ||
-                          (approximant == ExpmApproximant::automatic && n <= taylor_size_limit);
-  if (try_taylor)
-    if (const TaylorDegree* degree = taylor_degree(A_in, norm, w)) {
-      info.taylor_degree = degree->m;
-      taylor_series(A_in, *degree, result, w);
-      return info;
-    }
-  const DegreeChoice choice = small_norm_degree(norm, w);
+  if (squarings > 0) {  // scaling by 2^-s is exact
+    result = std::ldexp(1.0, -squarings) * A_in;
+    w.A2 *= std::ldexp(1.0, -2 * squarings);
+    if (choice.powers_formed >= 2) w.A4 *= std::ldexp(1.0, -4 * squarings);
+    if (choice.powers_formed >= 3) w.A6 *= std::ldexp(1.0, -6 * squarings);
+    A = &result;
+  }
+  if (choice.powers_formed < 2) multiply_into(w.A2, w.A2, w.A4);
+  if (choice.powers_formed < 3) multiply_into(w.A4, w.A2, w.A6);
+  const double* b = b13;
+  w.T = b[13] * w.A6 + b[11] * w.A4 + b[9] * w.A2;
+  multiply_into(w.A6, w.T, w.U);
+  w.U += b[7] * w.A6 + b[5] * w.A4 + b[3] * w.A2;
+  w.U.diagonal().array() += b[1];
+  multiply_into(*A, w.U, w.T);  // T = U13 (odd part)
+  w.V = b[12] * w.A6 + b[10] * w.A4 + b[8] * w.A2;
+  multiply_into(w.A6, w.V, w.U);
+  w.U += b[6] * w.A6 + b[4] * w.A4 + b[2] * w.A2;
+  w.U.diagonal().array() += b[0];
+  w.V.swap(w.U);  // V = V13
+  w.U.swap(w.T);  // U = U13
+  return squarings;
+}
+
+// The Padé algorithm on A with ‖A‖₁ = norm and A² (and A⁴ when a4_formed) in the workspace.
+template <class Matrix>
+ExpmInfo pade_exponential(const Matrix& A, double norm, bool a4_formed, Matrix& result,
+                          BasicExpmWorkspace<Matrix>& w) {
+  ExpmInfo info;
+  const DegreeChoice choice = small_norm_degree(norm, w, a4_formed);
   if (choice.degree > 0) {
     const double* b = choice.degree == 3   ? b3
                       : choice.degree == 5 ? b5
                       : choice.degree == 7 ? b7
                                            : b9;
     info.pade_degree = choice.degree;
-    odd_even_parts(*A, b, info.pade_degree, w);
+    odd_even_parts(A, b, info.pade_degree, w);
   } else {
     info.pade_degree = 13;
-    info.squarings = std::max(0, static_cast<int>(std::ceil(std::log2(norm / theta13))));
-    if (info.squarings > 0) {
-      // Scale A and its powers by 2^-s (exact); result is used as scratch for the scaled A.
-      result = std::ldexp(1.0, -info.squarings) * A_in;
-      w.A2 *= std::ldexp(1.0, -2 * info.squarings);
-      if (choice.powers_formed == 3) {
-        w.A4 *= std::ldexp(1.0, -4 * info.squarings);
-        w.A6 *= std::ldexp(1.0, -6 * info.squarings);
-      }
-      A = &result;
-    }
-    if (choice.powers_formed < 3) {
-      multiply_into(w.A2, w.A2, w.A4);
-      multiply_into(w.A4, w.A2, w.A6);
-    }
-    const double* b = b13;
-    w.T = b[13] * w.A6 + b[11] * w.A4 + b[9] * w.A2;
-    multiply_into(w.A6, w.T, w.U);
-    w.U += b[7] * w.A6 + b[5] * w.A4 + b[3] * w.A2;
-    w.U.diagonal().array() += b[1];
-    multiply_into(*A, w.U, w.T);  // T = U13 (odd part)
-    w.V = b[12] * w.A6 + b[10] * w.A4 + b[8] * w.A2;
-    multiply_into(w.A6, w.V, w.U);
-    w.U += b[6] * w.A6 + b[4] * w.A4 + b[2] * w.A2;
-    w.U.diagonal().array() += b[0];
-    w.V.swap(w.U);  // V = V13
-    w.U.swap(w.T);  // U = U13
+    info.squarings = degree13_parts(A, norm, choice, result, w);
   }
   // r = (V − U)⁻¹ (V + U). Fixed sizes (N ≤ 4) take Eigen's closed-form inverse: V − U = q_m(A)
   // is well conditioned for the ‖A‖ each degree is used at (Higham 2005), and for N = 2 the
@@ -308,7 +309,7 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
     throw LinalgError("expm: the Padé denominator is not finite (‖A‖₁ = " + std::to_string(norm) +
                       " overflows its powers)");
   if constexpr (Matrix::RowsAtCompileTime == Eigen::Dynamic) {
-    result.resize(n, n);
+    result.resize(A.rows(), A.cols());
     solve_pade_system(w, result);
   } else {
     result.noalias() = w.T.inverse() * (w.V + w.U);
@@ -320,17 +321,46 @@ ExpmInfo pade_expm(const Matrix& A_in, Matrix& result, BasicExpmWorkspace<Matrix
   return info;
 }
 
+// expm_into() for any Eigen matrix type: the Taylor series when `approximant` allows it and its
+// degree 30 suffices, else the Padé algorithm (which reuses the powers the Taylor choice formed).
+template <class Matrix>
+ExpmInfo exponential(const Matrix& A, Matrix& result, BasicExpmWorkspace<Matrix>& w,
+                     ExpmApproximant approximant = ExpmApproximant::pade) {
+  if (A.rows() != A.cols()) throw std::invalid_argument("expm: matrix is not square");
+  const Eigen::Index n = A.rows();
+  if (n == 0) {
+    if constexpr (Matrix::RowsAtCompileTime == Eigen::Dynamic) result.resize(0, 0);
+    return {};
+  }
+  const double norm = A.cwiseAbs().colwise().sum().maxCoeff();
+  if (!std::isfinite(norm)) throw std::invalid_argument("expm: matrix has non-finite entries");
+  multiply_into(A, A, w.A2);
+  const bool try_taylor = approximant == ExpmApproximant::taylor ||
+                          (approximant == ExpmApproximant::automatic && n <= taylor_size_limit);
+  TaylorChoice taylor;
+  if (try_taylor) {
+    taylor = taylor_degree(A, norm, w);
+    if (taylor.degree != nullptr) {
+      ExpmInfo info;
+      info.taylor_degree = taylor.degree->m;
+      taylor_series(A, *taylor.degree, result, w);
+      return info;
+    }
+  }
+  return pade_exponential(A, norm, taylor.a4_formed, result, w);
+}
+
 }  // namespace
 
 ExpmInfo expm_into(const Eigen::MatrixXd& A, Eigen::MatrixXd& result, ExpmWorkspace& workspace,
                    ExpmApproximant approximant) {
-  return pade_expm(A, result, workspace, approximant);
+  return exponential(A, result, workspace, approximant);
 }
 
 template <int N>
 ExpmInfo expm_into(const Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, N>& result,
                    FixedExpmWorkspace<N>& workspace) {
-  return pade_expm(A, result, workspace);
+  return exponential(A, result, workspace);
 }
 
 template ExpmInfo expm_into(const Eigen::Matrix2d&, Eigen::Matrix2d&, FixedExpmWorkspace<2>&);

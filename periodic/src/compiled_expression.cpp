@@ -7,7 +7,9 @@ namespace floquet::detail {
 namespace {
 
 void check(int status, const ExpressionFailure& why) {
-  if (status != 0) throw ExpressionError(why);
+  if (status == 0) return;
+  if (why.kind == failure_out_of_memory) throw std::bad_alloc();  // exit 1, as elsewhere
+  throw ExpressionError(why);
 }
 
 }  // namespace

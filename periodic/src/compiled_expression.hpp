@@ -12,8 +12,10 @@ namespace floquet::detail {
 // muParser's reason why an expression did not compile or evaluate.
 class ExpressionError : public std::runtime_error {
  public:
-  ExpressionError(const ExpressionFailure& why)
-      : std::runtime_error(why.message), unknown_name_(why.unknown_name != 0), token_(why.token) {}
+  explicit ExpressionError(const ExpressionFailure& why)
+      : std::runtime_error(why.message),
+        unknown_name_(why.kind == failure_unknown_name),
+        token_(why.token) {}
   bool unknown_name() const { return unknown_name_; }  // then token() is the name
   const std::string& token() const { return token_; }
 
@@ -31,7 +33,9 @@ class CompiledExpression {
   CompiledExpression(const CompiledExpression&) = delete;
   CompiledExpression& operator=(const CompiledExpression&) = delete;
 
-  // Each throws ExpressionError.
+  // Each throws ExpressionError, or std::bad_alloc when muParser ran out of memory. Not
+  // thread-safe, evaluate() included: muParser evaluates through buffers of its own and reads the
+  // variables from their addresses; give each thread its own expressions.
   void define_variable(const std::string& name, double* address);
   void define_constant(const std::string& name, double value);
   void set(const std::string& text);

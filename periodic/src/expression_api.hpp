@@ -15,14 +15,21 @@
 
 namespace floquet::detail {
 
-// Why a call failed: muParser's message, and whether it was an unknown name (then `token` is it).
-// Filled only by a call that fails (so not zeroed for each of the many that do not).
+// Why a call failed: muParser's message, and what kind of failure (an unknown name: then `token`
+// is it; out of memory; anything else). Filled only by a call that fails (so not zeroed for each
+// of the many that do not).
+enum ExpressionFailureKind : int {
+  failure_in_expression = 0,
+  failure_unknown_name = 1,
+  failure_out_of_memory = 2
+};
 struct ExpressionFailure {
-  int unknown_name;
+  int kind;  // an ExpressionFailureKind
   char token[128];
   char message[512];
 };
 
+// None of these throws (every exception is caught in the plugin).
 struct ExpressionApi {
   void* (*create)();  // a new parser; nullptr when out of memory
   void (*destroy)(void* parser);

@@ -37,13 +37,13 @@ double ModelExpressions::add(const EntryPlace& place, const std::string& field, 
   double value = 0.0;
   try {
     for (std::size_t k = 0; k < names_.size(); ++k)
-      e.parser.define_variable(names_[k], &variables_[k]);
-    e.parser.define_constant("pi", floquet::pi);
-    e.parser.set(expression);
+      e.compiled.define_variable(names_[k], &variables_[k]);
+    e.compiled.define_constant("pi", floquet::pi);
+    e.compiled.set(expression);
     for (std::size_t k = 0; k < names_.size(); ++k)
       variables_[k] = defaults_[k];
-    value = e.parser.evaluate();
-    if (e.parser.results() != 1)
+    value = e.compiled.evaluate();
+    if (e.compiled.results() != 1)
       throw InputError(source_, field, "in \"" + expression + "\": expected one value", line);
   } catch (const ExpressionError& error) {
     const std::string why =
@@ -68,7 +68,7 @@ std::vector<double> ModelExpressions::evaluate(const std::vector<double>& values
     for (std::size_t k = 0; k < names_.size(); ++k)
       variables_[k] = values[k];
     for (std::size_t k = 0; k < entries_.size(); ++k)
-      out[k] = entries_[k].parser.evaluate();
+      out[k] = entries_[k].compiled.evaluate();
   }
   for (std::size_t k = 0; k < entries_.size(); ++k)
     if (!std::isfinite(out[k]))

@@ -54,7 +54,7 @@ class ModelExpressions {
     EntryPlace place;
     std::string field, expression;
     int line = 0;
-    CompiledExpression parser;
+    CompiledExpression compiled;
   };
 
   std::string values_text(const std::vector<double>& values) const;
@@ -62,7 +62,7 @@ class ModelExpressions {
   std::string source_;
   std::vector<std::string> names_;
   std::vector<double> defaults_;
-  std::unique_ptr<double[]> variables_;  // one per parameter; every parser is bound to them
+  std::unique_ptr<double[]> variables_;  // one per parameter; every expression is bound to them
   std::vector<Entry> entries_;
   mutable std::mutex mutex_;
 };

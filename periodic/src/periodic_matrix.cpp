@@ -162,33 +162,32 @@ PeriodicMatrix PeriodicMatrix::callable(double period, Eigen::Index rows, Eigen:
 // the order one pass per matrix summed it (`out = out + a + b`, not `out += a + b`, which adds
 // a + b first), so the values are the same to the bit.
 void PeriodicMatrix::evaluate_series(double phase, Eigen::MatrixXd& out) const {
-  const auto c = [&](const Harmonic& h) { return std::cos(h.order * phase); };
-  const auto s = [&](const Harmonic& h) { return std::sin(h.order * phase); };
-  std::size_t k = 0;
+  const auto cos_of = [&](const Harmonic& h) { return std::cos(h.order * phase); };
+  const auto sin_of = [&](const Harmonic& h) { return std::sin(h.order * phase); };
   const std::size_t count = terms_.size();
   if (count == 0) {
     out = mean_term_;
     return;
   }
-  {  // the first pass also copies the mean
-    const Harmonic& a = terms_[0];
-    if (count >= 3) {
-      const Harmonic &b = terms_[1], &d = terms_[2];
-      out = mean_term_ + c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos +
-            s(d) * d.sin;
-      k = 3;
-    } else {
-      out = mean_term_ + c(a) * a.cos + s(a) * a.sin;
-      k = 1;
-    }
+  std::size_t k = 0;
+  if (count >= 3) {  // the first pass also copies the mean
+    const Harmonic &first = terms_[0], &second = terms_[1], &third = terms_[2];
+    out = mean_term_ + cos_of(first) * first.cos + sin_of(first) * first.sin +
+          cos_of(second) * second.cos + sin_of(second) * second.sin + cos_of(third) * third.cos +
+          sin_of(third) * third.sin;
+    k = 3;
+  } else {
+    out = mean_term_ + cos_of(terms_[0]) * terms_[0].cos + sin_of(terms_[0]) * terms_[0].sin;
+    k = 1;
   }
   for (; k + 3 <= count; k += 3) {
-    const Harmonic &a = terms_[k], &b = terms_[k + 1], &d = terms_[k + 2];
-    out = out + c(a) * a.cos + s(a) * a.sin + c(b) * b.cos + s(b) * b.sin + c(d) * d.cos +
-          s(d) * d.sin;
+    const Harmonic &first = terms_[k], &second = terms_[k + 1], &third = terms_[k + 2];
+    out = out + cos_of(first) * first.cos + sin_of(first) * first.sin +
+          cos_of(second) * second.cos + sin_of(second) * second.sin + cos_of(third) * third.cos +
+          sin_of(third) * third.sin;
   }
   for (; k < count; ++k)
-    out = out + c(terms_[k]) * terms_[k].cos + s(terms_[k]) * terms_[k].sin;
+    out = out + cos_of(terms_[k]) * terms_[k].cos + sin_of(terms_[k]) * terms_[k].sin;
 }
 
 void PeriodicMatrix::evaluate(double t, Eigen::MatrixXd& out) const {

@@ -133,12 +133,14 @@ TEST(Expm, DegreeFromThePowersSavesProductsWithoutLosingAccuracy) {
 TEST(Expm, EveryTaylorDegreeAgreesWithAnExtendedPrecisionReference) {
   // Norms between consecutive θ_m select each degree (every ‖A^k‖₁^{1/k} within 5 % of c), at
   // n = 7 (Eigen's products), 40 and 200 (OpenBLAS); the reference is the Padé algorithm in long
-  // double. Beyond θ_30 = 3.54 the Padé approximant takes over.
+  // double. Beyond θ_30 = 3.54 the Padé approximant takes over: at 4 after the Taylor choice
+  // formed A³, A⁴, A⁵ (the Padé algorithm reuses A⁴), at 40 (d₂ beyond 2θ_30) at once.
   std::mt19937 rng(2025);
   floquet::linalg::ExpmWorkspace workspace;
   Eigen::MatrixXd result;
-  const std::vector<std::pair<double, int>> cases{{0.005, 6}, {0.05, 9}, {0.2, 12}, {0.5, 16},
-                                                  {1.1, 20},  {2.0, 25}, {3.0, 30}, {4.0, 0}};
+  const std::vector<std::pair<double, int>> cases{{0.005, 6}, {0.05, 9}, {0.2, 12},
+                                                  {0.5, 16},  {1.1, 20}, {2.0, 25},
+                                                  {3.0, 30},  {4.0, 0},  {40.0, 0}};
   for (const Eigen::Index n : {7, 40, 200})
     for (const auto& [c, degree] : cases) {
       const Eigen::MatrixXd A = near_permutation(n, c, rng);
@@ -158,7 +160,8 @@ TEST(Expm, TaylorDegreeFromThePowersOfRandomMatrices) {
   std::normal_distribution<double> normal(0.0, 1.0);
   floquet::linalg::ExpmWorkspace workspace;
   Eigen::MatrixXd result;
-  const double theta[] = {9.07e-3, 8.96e-2, 3.00e-1, 7.81e-1, 1.44, 2.43, 3.54};
+  const double theta[] = {9.0656564e-3, 8.9577602e-2, 0.29961589, 0.78028742,
+                          1.4382525,    2.4285825,    3.5396663};
   const int degrees[] = {6, 9, 12, 16, 20, 25, 30};
   int lower = 0, count = 0;
   for (const Eigen::Index n : {7, 40, 200})
@@ -180,6 +183,12 @@ TEST(Expm, TaylorDegreeFromThePowersOfRandomMatrices) {
           << "n " << n << ", norm " << norm << ", degree " << info.taylor_degree;
     }
   EXPECT_GE(lower, count - 3);  // the powers save a degree, except on the smallest matrices
+  // A non-normal block: ‖A‖₁ = 3.1 would ask for degree 30, its powers (d_k → 0.1) for 16.
+  Eigen::MatrixXd jordan(2, 2);
+  jordan << -0.1, 3.0, 0.0, -0.1;
+  const auto info = floquet::linalg::expm_into(jordan, result, workspace);
+  EXPECT_EQ(info.taylor_degree, 16);
+  EXPECT_LT(relative_error(result, extended_precision_exponential(jordan)), 2e-15);
 }
 
 TEST(Expm, TaylorSeriesStopsAtTheSizeLimitUnlessAsked) {

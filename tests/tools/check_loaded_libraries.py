@@ -3,14 +3,14 @@
 
 - at start (ldd): no BLAS/LAPACK library and no Fortran runtime (the LAPACK routines are in the
   plugin floquet_lapack.so, opened on first use), no Open MPI (a plugin loaded under mpirun only);
-  with --static-runtime, `floquet` loads no shared C++ runtime, yaml-cpp, muParser or libgomp
+  with --static-runtime, `floquet` loads no shared C++ runtime, libgcc_s, yaml-cpp, muParser or libgomp
   (muParser is in the plugin floquet_expressions.so), nor does its LAPACK plugin load libstdc++;
 - the plugin itself: at most one BLAS/LAPACK library (none when OpenBLAS is linked into it);
 - at run time (LD_DEBUG=files): `--help` opens no plugin; a model whose exponents need the periodic
   Schur form opens the LAPACK plugin once and succeeds, and opens no expression plugin; a model
   with expressions (--expression-model) opens the expression plugin once and succeeds;
-- a program copied away from its plugin fails on such a model with one line naming the plugin,
-  exit 1, and nothing on stdout.
+- a program copied away from its plugins fails on such a model with one line naming the plugin,
+  exit 1, and nothing on stdout; on the expression model likewise, naming the expression plugin.
 
     check_loaded_libraries.py --plugin PLUGIN --model MODEL [--expression-model MODEL
                               --static-runtime] FLOQUET AQUA
@@ -28,7 +28,7 @@ import tempfile
 BLAS_LAPACK = re.compile(r"^lib(open)?blas|^liblapack|^libtmglib|^libmkl|^libblis|^libatlas")
 FORTRAN = re.compile(r"^libgfortran|^libquadmath")
 MPI = re.compile(r"^libmpi|^libopen-rte|^libopen-pal")
-CXX_RUNTIME = re.compile(r"^libstdc\+\+|^libyaml-cpp|^libmuparser|^libgomp")
+CXX_RUNTIME = re.compile(r"^libstdc\+\+|^libgcc_s|^libyaml-cpp|^libmuparser|^libgomp")
 PLUGIN_NAME = "floquet_lapack.so"
 EXPRESSION_PLUGIN_NAME = "floquet_expressions.so"
 
@@ -61,7 +61,7 @@ def check_start(checks, program, static_runtime=False):
     print(f"{program}: {len(names)} libraries at start")
     patterns = [(BLAS_LAPACK, "BLAS/LAPACK"), (FORTRAN, "Fortran runtime"), (MPI, "MPI")]
     if static_runtime:
-        patterns.append((CXX_RUNTIME, "shared C++ runtime, yaml-cpp, muParser or libgomp"))
+        patterns.append((CXX_RUNTIME, "shared C++ runtime, libgcc_s, yaml-cpp, muParser or libgomp"))
     for pattern, what in patterns:
         found = [n for n in names if pattern.search(n)]
         checks.expect(not found, f"no {what} library at start ({', '.join(found) or 'none'})")
@@ -96,18 +96,18 @@ def check_expression_load(checks, floquet, model):
                   f"a model with expressions opens the expression plugin once ({len(expressions)})")
 
 
-def check_missing_plugin(checks, floquet, model):
+def check_missing_plugin(checks, floquet, model, plugin_name):
     with tempfile.TemporaryDirectory() as folder:
         lone = pathlib.Path(folder) / "bin" / "floquet"
         lone.parent.mkdir()
         shutil.copy2(floquet, lone)
         run = subprocess.run([str(lone), "exponents", model], capture_output=True, text=True)
         lines = run.stderr.splitlines()
-        print(f"without its plugin: exit {run.returncode}, stderr {lines}")
-        checks.expect(run.returncode == 1, "exit 1 without the plugin")
-        checks.expect(run.stdout == "", "no output without the plugin")
+        print(f"without its plugins, on {model}: exit {run.returncode}, stderr {lines}")
+        checks.expect(run.returncode == 1, f"exit 1 without {plugin_name}")
+        checks.expect(run.stdout == "", f"no output without {plugin_name}")
         checks.expect(len(lines) == 1 and lines[0].startswith("floquet: error: incomplete installation")
-                      and PLUGIN_NAME in lines[0], "one line naming the plugin")
+                      and plugin_name in lines[0], f"one line naming {plugin_name}")
 
 
 def main():
@@ -127,7 +127,9 @@ def main():
     check_lazy_load(checks, args.floquet, args.model)
     if args.expression_model:
         check_expression_load(checks, args.floquet, args.expression_model)
-    check_missing_plugin(checks, args.floquet, args.model)
+    check_missing_plugin(checks, args.floquet, args.model, PLUGIN_NAME)
+    if args.expression_model:
+        check_missing_plugin(checks, args.floquet, args.expression_model, EXPRESSION_PLUGIN_NAME)
     for failure in checks.failures:
         print(f"check_loaded_libraries: FAILED: {failure}", file=sys.stderr)
     return 1 if checks.failures else 0

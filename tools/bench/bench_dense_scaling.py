@@ -11,7 +11,8 @@ Both processes, and the product of the floor, run in the same environment: the c
 OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE. The development machine sets OPENBLAS_CORETYPE=Haswell,
 which on its AVX-512 CPU (AMD EPYC) keeps OpenBLAS off the kernels it would pick itself (Cooperlake:
 at n = 200 the floquet run took 466 ms with the setting and 372 ms without) and slows numpy.
-`--floquet-env caller` runs floquet with the caller's settings, the scipy baseline still without.
+`--floquet-env caller` runs floquet with the caller's settings; the scipy baseline and the floor's
+product still run without them.
 
 The models: A(t) = A0 + sum_{k=1..3} E_k cos(k w t) + D_k sin(k w t), period 3 s, with A0 and the
 harmonics drawn from a seeded normal distribution (A0 ~ N(0, 1/n) - 0.3 I, E_k, D_k ~ N(0, 1/n) / k),

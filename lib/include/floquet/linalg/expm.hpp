@@ -14,11 +14,20 @@ namespace floquet::linalg {
 //
 // For dynamic sizes up to taylor_size_limit and ‖A^k‖₁^{1/k} small enough, the truncated Taylor
 // series of degree 6, 9, 12, 16, 20, 25 or 30 instead, evaluated by Paterson–Stockmeyer in 3–9
-// products, the degree from Al-Mohy & Higham (2011)'s backward-error bound (the θ_m of Higham's
-// "Functions of Matrices", Table A.3): the same backward error below the unit roundoff, without
+// products, the degree from Al-Mohy & Higham (2011)'s backward-error bound (θ_m recomputed as
+// their §3 defines it; lib/src/expm.cpp): the same backward error below the unit roundoff, without
 // the Padé solve. That solve, a flop count of 4/3 product, took 14 products' time at n = 50, 8.5 at
-// n = 100, 4.1 at n = 200 and 3.1 at n = 400 (OpenBLAS, one thread; docs/dense-performance.md).
+// n = 100, 4.1 at n = 200 and 3.1 at n = 400 (OpenBLAS's Cooperlake kernels, one thread;
+// docs/dense-performance.md).
 Eigen::MatrixXd expm(const Eigen::MatrixXd& A);
+
+// Which approximant expm_into() uses: `automatic` the Taylor series when the matrix is dynamic, at
+// most taylor_size_limit in size and the degree 30 suffices, else Padé; `pade` always Padé;
+// `taylor` the Taylor series whenever the degree 30 suffices (any size), else Padé.
+enum class ExpmApproximant { automatic, pade, taylor };
+// Above it the Padé solve costs about as much as the Taylor series' extra products (3.1 products
+// at n = 400, 2.5 at n = 600, on this project's development machine).
+inline constexpr Eigen::Index taylor_size_limit = 400;
 
 // Scratch storage for expm_into(); reusing one across calls of the same size allocates nothing.
 template <class Matrix>
@@ -27,11 +36,15 @@ struct BasicExpmWorkspace {
   Matrix A3, A5;  // of the Taylor series
   Eigen::PartialPivLU<Matrix> lu;
   Eigen::VectorXi pivots;  // of LAPACK's dgesv, which solves the Padé system from n = 16 on
-  // Every matrix at n×n, as expm_into() would size them for an exponential of that size (A4 and
-  // A6 from degree 5 and 7 on).
+  // Every matrix an exponential of size n may need at n×n (A3 and A5, of the Taylor series, only
+  // up to taylor_size_limit, where the automatic choice uses it), so that the calls allocate
+  // nothing.
   void resize(Eigen::Index n) {
-    for (Matrix* m : {&A2, &A4, &A6, &U, &V, &T, &A3, &A5})
+    for (Matrix* m : {&A2, &A4, &A6, &U, &V, &T})
       m->resize(n, n);
+    if (n <= taylor_size_limit)
+      for (Matrix* m : {&A3, &A5})
+        m->resize(n, n);
   }
 };
 using ExpmWorkspace = BasicExpmWorkspace<Eigen::MatrixXd>;
@@ -44,14 +57,6 @@ struct ExpmInfo {
   int taylor_degree = 0;  // 6, 9, 12, 16, 20, 25 or 30; 0 when a Padé approximant was used
   int squarings = 0;      // s in exp(A) = (r(A / 2^s))^(2^s) (Padé only)
 };
-
-// Which approximant expm_into() uses: `automatic` the Taylor series when the matrix is dynamic, at
-// most taylor_size_limit in size and the degree 30 suffices, else Padé; `pade` always Padé;
-// `taylor` the Taylor series whenever the degree 30 suffices (any size), else Padé.
-enum class ExpmApproximant { automatic, pade, taylor };
-// Above it the Padé solve costs about as much as the Taylor series' extra products (3.1 products
-// at n = 400, 2.5 at n = 600, on this project's development machine).
-inline constexpr Eigen::Index taylor_size_limit = 400;
 
 // The same algorithm as expm(), writing into `result` (A and result must not alias).
 ExpmInfo expm_into(const Eigen::MatrixXd& A, Eigen::MatrixXd& result, ExpmWorkspace& workspace,

@@ -122,6 +122,16 @@ file(RELATIVE_PATH FLOQUET_PLUGIN_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE
 cmake_path(ABSOLUTE_PATH FLOQUET_PLUGIN_DIR_FROM_BIN BASE_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
   NORMALIZE OUTPUT_VARIABLE FLOQUET_BUILD_PLUGIN_DIR)
 
+# A plugin of the programs (LAPACK, muParser, MPI): a MODULE named NAME.so, without the lib prefix,
+# in build/lib/floquet/ and PREFIX/lib/floquet/ where the programs look for it
+# (floquet/linalg/plugin_symbol.hpp), exporting only the symbols it marks visible.
+function(floquet_add_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+    ${FLOQUET_BUILD_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
+endfunction()
+
 add_subdirectory(lib)
 add_subdirectory(periodic)
 add_subdirectory(vehicle)

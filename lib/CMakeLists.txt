@@ -9,6 +9,7 @@ add_library(floquet_linalg
   src/product.cpp
   src/expmv.cpp
   src/sparse_lu.cpp
+  src/plugin_symbol.cpp
 )
 add_library(floquet::linalg ALIAS floquet_linalg)
 floquet_precompile_headers(floquet_linalg)
@@ -19,16 +20,14 @@ set_target_properties(floquet_linalg PROPERTIES EXPORT_NAME linalg POSITION_INDE
 target_link_libraries(floquet_linalg
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:floquet_warnings> LAPACKE::LAPACKE SLICOT::SLICOT LAPACK::LAPACK
-    KLU::KLU Threads::Threads)
+    KLU::KLU Threads::Threads ${CMAKE_DL_LIBS})
 
 # The command-line programs link floquet_lapack_on_demand instead of LAPACK: its object defines
 # lapack_api() as the table of the plugin floquet_lapack.so, opened on first use, so that the
 # archive's lapack_linked.o — and with it LAPACKE, SLICOT and OpenBLAS — never enters the program
 # (src/lapack_api.hpp). A program that never calls a LAPACK routine then never loads OpenBLAS,
 # whose loading and relocation were a third of a small model's whole run (docs/packaging.md).
-add_library(floquet_lapack MODULE src/lapack_plugin.cpp src/lapack_routines.cpp)
-set_target_properties(floquet_lapack PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
-  ${FLOQUET_BUILD_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+floquet_add_plugin(floquet_lapack src/lapack_plugin.cpp src/lapack_routines.cpp)
 # --exclude-libs: the plugin exports its table, not the LAPACKE and SLICOT routines inside it.
 target_link_options(floquet_lapack PRIVATE LINKER:--exclude-libs,ALL)
 # OpenBLAS goes into the plugin from its static archive (Debian: libopenblas-pthread-dev) when there
@@ -57,7 +56,6 @@ endif()
 if(FLOQUET_STATIC_PROGRAM_RUNTIME)
   target_link_options(floquet_lapack PRIVATE -static-libstdc++ -static-libgcc)
 endif()
-install(TARGETS floquet_lapack LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
 
 # A program that links it also needs add_dependencies(PROGRAM floquet_lapack): the plugin is
 # loaded at run time, so nothing in the link says it must be built first.

@@ -72,11 +72,8 @@ endif()
 # that the archive's expressions_linked.o — and with it muParser, libgomp and the shared C++
 # runtime muParser needs — never enters that program (src/expression_api.hpp). A program that
 # links it also needs add_dependencies(PROGRAM floquet_expressions).
-add_library(floquet_expressions MODULE src/expression_plugin.cpp src/expression_routines.cpp)
-set_target_properties(floquet_expressions PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
-  ${FLOQUET_BUILD_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+floquet_add_plugin(floquet_expressions src/expression_plugin.cpp src/expression_routines.cpp)
 target_link_libraries(floquet_expressions PRIVATE floquet_warnings muparser::muparser)
-install(TARGETS floquet_expressions LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
 
 add_library(floquet_expressions_on_demand OBJECT src/expressions_on_demand.cpp)
 target_compile_definitions(floquet_expressions_on_demand PRIVATE

@@ -6,33 +6,25 @@
 // PREFIX/lib/floquet/ when installed). See lapack_api.hpp.
 #include <dlfcn.h>
 
-#include <filesystem>
 #include <string>
 
 #include "floquet/linalg/errors.hpp"
+#include "floquet/linalg/plugin_symbol.hpp"
 #include "lapack_api.hpp"
 
 namespace floquet::linalg::detail {
 namespace {
 
 const LapackApi& load_lapack_plugin() {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path program = fs::read_symlink("/proc/self/exe", error);
-  const fs::path plugin =
-      (program.parent_path() / FLOQUET_LAPACK_PLUGIN_FROM_BIN).lexically_normal();
   // RTLD_LOCAL: nothing else in the program may bind to the plugin's copy of LAPACK.
-  void* handle = error ? nullptr : ::dlopen(plugin.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr)  // dlerror() names the file
-    throw MissingComponent(
-        "cannot load the LAPACK plugin: " +
-        (error ? plugin.string() + ": " + error.message() : std::string(::dlerror())));
-  using Entry = const LapackApi* (*)();
-  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "floquet_lapack_api_v1"));
-  if (entry == nullptr)
-    throw MissingComponent("cannot load the LAPACK plugin: " + plugin.string() +
+  const PluginSymbol found = open_plugin_symbol(FLOQUET_LAPACK_PLUGIN_FROM_BIN,
+                                                "floquet_lapack_api_v1", RTLD_NOW | RTLD_LOCAL);
+  if (!found.opened) throw MissingComponent("cannot load the LAPACK plugin: " + found.error);
+  if (found.address == nullptr)
+    throw MissingComponent("cannot load the LAPACK plugin: " + found.file +
                            ": not a floquet LAPACK plugin of this version");
-  return *entry();
+  using Entry = const LapackApi* (*)();
+  return *reinterpret_cast<Entry>(found.address)();
 }
 
 }  // namespace

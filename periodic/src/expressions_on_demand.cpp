@@ -4,32 +4,25 @@
 // LAPACK plugin (lib/src/lapack_on_demand.cpp). See expression_api.hpp.
 #include <dlfcn.h>
 
-#include <filesystem>
 #include <string>
 
 #include "expression_api.hpp"
 #include "floquet/linalg/errors.hpp"
+#include "floquet/linalg/plugin_symbol.hpp"
 
 namespace floquet::detail {
 namespace {
 
 const ExpressionApi& load_expression_plugin() {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path program = fs::read_symlink("/proc/self/exe", error);
-  const fs::path plugin =
-      (program.parent_path() / FLOQUET_EXPRESSION_PLUGIN_FROM_BIN).lexically_normal();
-  void* handle = error ? nullptr : ::dlopen(plugin.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr)  // dlerror() names the file
-    throw linalg::MissingComponent(
-        "cannot load the expression plugin: " +
-        (error ? plugin.string() + ": " + error.message() : std::string(::dlerror())));
-  using Entry = const ExpressionApi* (*)();
-  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "floquet_expression_api_v1"));
-  if (entry == nullptr)
-    throw linalg::MissingComponent("cannot load the expression plugin: " + plugin.string() +
+  const linalg::PluginSymbol found = linalg::open_plugin_symbol(
+      FLOQUET_EXPRESSION_PLUGIN_FROM_BIN, "floquet_expression_api_v1", RTLD_NOW | RTLD_LOCAL);
+  if (!found.opened)
+    throw linalg::MissingComponent("cannot load the expression plugin: " + found.error);
+  if (found.address == nullptr)
+    throw linalg::MissingComponent("cannot load the expression plugin: " + found.file +
                                    ": not a floquet expression plugin of this version");
-  return *entry();
+  using Entry = const ExpressionApi* (*)();
+  return *reinterpret_cast<Entry>(found.address)();
 }
 
 }  // namespace

@@ -16,13 +16,10 @@ endif()
 # distributed_chart.cpp only under mpirun, so that no other run loads Open MPI (mpi_api.hpp). It is
 # found relative to the program, as the LAPACK plugin (lib/CMakeLists.txt).
 if(FLOQUET_WITH_MPI)
-  add_library(floquet_mpi MODULE mpi_plugin.cpp)
-  set_target_properties(floquet_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${FLOQUET_BUILD_PLUGIN_DIR}
-    CXX_VISIBILITY_PRESET hidden)
+  floquet_add_plugin(floquet_mpi mpi_plugin.cpp)
   target_link_libraries(floquet_mpi PRIVATE MPI::MPI_C floquet_warnings)
   target_link_libraries(floquet PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(floquet floquet_mpi)
   set_source_files_properties(distributed_chart.cpp PROPERTIES COMPILE_DEFINITIONS
     "FLOQUET_WITH_MPI;FLOQUET_MPI_PLUGIN_FROM_BIN=\"${FLOQUET_PLUGIN_DIR_FROM_BIN}/floquet_mpi.so\"")
-  install(TARGETS floquet_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/floquet)
 endif()

@@ -2,7 +2,6 @@
 
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <vector>
 
 #include "floquet/errors.hpp"
@@ -10,6 +9,7 @@
 #ifdef FLOQUET_WITH_MPI
 #include <dlfcn.h>
 
+#include "floquet/linalg/plugin_symbol.hpp"
 #include "mpi_api.hpp"
 #endif
 
@@ -79,19 +79,13 @@ std::vector<double> gather(const FloquetMpiApi& mpi, const std::vector<double>& 
 // The plugin next to the program (FLOQUET_MPI_PLUGIN_FROM_BIN, e.g. ../lib/floquet/…), loaded
 // RTLD_GLOBAL because Open MPI's own components expect libmpi's symbols to be global.
 const FloquetMpiApi& load_mpi_plugin() {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path plugin = (program.parent_path() / FLOQUET_MPI_PLUGIN_FROM_BIN).lexically_normal();
-  void* handle = ec ? nullptr : ::dlopen(plugin.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  if (handle == nullptr)
-    throw InputError(plugin.string(), "mpirun",
-                     std::string("cannot load the MPI plugin: ") +
-                         (ec ? ec.message() : std::string(::dlerror())));
+  const linalg::PluginSymbol found = linalg::open_plugin_symbol(
+      FLOQUET_MPI_PLUGIN_FROM_BIN, "floquet_mpi_api", RTLD_NOW | RTLD_GLOBAL);
+  if (!found.opened)
+    throw InputError(found.file, "mpirun", "cannot load the MPI plugin: " + found.error);
+  if (found.address == nullptr) throw InputError(found.file, "mpirun", "not a floquet MPI plugin");
   using Entry = const FloquetMpiApi* (*)();
-  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "floquet_mpi_api"));
-  if (entry == nullptr) throw InputError(plugin.string(), "mpirun", "not a floquet MPI plugin");
-  return *entry();
+  return *reinterpret_cast<Entry>(found.address)();
 }
 
 }  // namespace

@@ -76,15 +76,28 @@ option(FLOQUET_STATIC_PROGRAM_RUNTIME "Link floquet with the static C++ runtime 
 if(FLOQUET_SANITIZE OR FLOQUET_SANITIZE_THREAD OR FLOQUET_LIBFUZZER)
   set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
 endif()
-# The archive beside the shared library the yaml-cpp package found, so that both are one version.
-get_target_property(yaml_cpp_shared yaml-cpp LOCATION)
-get_filename_component(yaml_cpp_dir "${yaml_cpp_shared}" DIRECTORY)
-find_library(YAML_CPP_STATIC_LIBRARY NAMES libyaml-cpp.a HINTS "${yaml_cpp_dir}" NO_DEFAULT_PATH)
-mark_as_advanced(YAML_CPP_STATIC_LIBRARY)
+# The archive beside the shared library the yaml-cpp package found, so that both are one version:
+# YAML_CPP_LIBRARY_DIR where the package sets it (0.8), else the imported target's file (0.7:
+# `yaml-cpp`; 0.8: `yaml-cpp::yaml-cpp`). A plain variable, not a cached search, so that a build
+# tree follows the yaml-cpp it is configured with.
+if(DEFINED YAML_CPP_LIBRARY_DIR AND YAML_CPP_LIBRARY_DIR)
+  set(yaml_cpp_dir "${YAML_CPP_LIBRARY_DIR}")
+else()
+  if(TARGET yaml-cpp::yaml-cpp)
+    get_target_property(yaml_cpp_shared yaml-cpp::yaml-cpp LOCATION)
+  else()
+    get_target_property(yaml_cpp_shared yaml-cpp LOCATION)
+  endif()
+  get_filename_component(yaml_cpp_dir "${yaml_cpp_shared}" DIRECTORY)
+endif()
+set(YAML_CPP_STATIC_LIBRARY "")
+if(yaml_cpp_dir AND EXISTS "${yaml_cpp_dir}/libyaml-cpp.a")
+  set(YAML_CPP_STATIC_LIBRARY "${yaml_cpp_dir}/libyaml-cpp.a")
+endif()
 include(CheckLinkerFlag)
 check_linker_flag(CXX "-static-libstdc++;-static-libgcc" FLOQUET_HAS_STATIC_LIBSTDCXX)
 if(FLOQUET_STATIC_PROGRAM_RUNTIME AND NOT (YAML_CPP_STATIC_LIBRARY AND FLOQUET_HAS_STATIC_LIBSTDCXX))
-  message(STATUS "floquet: no libyaml-cpp.a beside ${yaml_cpp_shared} or no static libstdc++; "
+  message(STATUS "floquet: no libyaml-cpp.a in '${yaml_cpp_dir}' or no static libstdc++; "
     "floquet keeps the shared C++ runtime")
   set(FLOQUET_STATIC_PROGRAM_RUNTIME OFF)
 endif()

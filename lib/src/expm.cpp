@@ -83,7 +83,9 @@ struct DegreeChoice {
 // test ℓ(A, m) on ‖|A|^{2m+1}‖₁, which guards the rounding errors of evaluating r_m when |A|'s
 // powers are far above A's, and the conditioning of q_m(A), which Higham (2005) bounds for ‖A‖₁ ≤
 // θ_m. On the Magnus steps of a random dense model (n = 200) ℓ would reject degree 5 for degree 7,
-// whose exponents agree with degree 5's to 7e-15.
+// whose exponents agree with degree 5's to 7e-15. a4_formed: A⁴ is in the workspace already (from
+// a Taylor choice that did not suffice). The early returns with A⁴ formed but not A⁶ cannot occur
+// with it today (the Taylor choice forms A⁴ only when d₂ ≤ 2θ_30 < 2θ_13), but they are handled.
 template <class Matrix>
 DegreeChoice small_norm_degree(double norm, BasicExpmWorkspace<Matrix>& w, bool a4_formed) {
   const auto one_norm = [](const Matrix& X) { return X.cwiseAbs().colwise().sum().maxCoeff(); };
@@ -132,7 +134,7 @@ void solve_pade_system(BasicExpmWorkspace<Eigen::MatrixXd>& w, Eigen::MatrixXd& 
 // p (p − 1) ≤ m + 1; `p` is the largest such p. θ_m is the root of h̃_{m+1}(θ)/θ = u = 2^-53, with
 // h̃ the series of |coefficients| of log(e^{−x} T_m(x)) (their §3), computed to 60 digits with
 // mpmath and rounded down (Higham and Al-Mohy's three-digit values, "Computing matrix functions",
-// Acta Numerica 2010, Table A.3, are within 0.1 % and rounded up).
+// Acta Numerica 2010, Table A.3, are these rounded to three digits, within 0.13 %).
 struct TaylorDegree {
   int m, s, p;
   double theta;
@@ -174,16 +176,17 @@ constexpr double taylor_factorials_inverse[] = {1.0,
                                                 1.1309962886447716e-31,
                                                 3.7699876288159054e-33};
 
+struct TaylorChoice {
+  const TaylorDegree* degree = nullptr;
+  bool a4_formed = false;  // for the Padé algorithm when `degree` is nullptr
+};
+
 // The Taylor degree whose bound A meets, forming A³, A⁴ and A⁵ in the workspace as the candidates
 // need them (A² is formed); `degree` nullptr when degree 30 does not suffice either, and at once
 // when d₂ is beyond 2θ_30 (then no power is formed: most such A need the Padé algorithm's
 // scaling). The d_k are those of the formed powers, or upper bounds from them (‖A^{a+b}‖ ≤
 // ‖A^a‖ ‖A^b‖); α only decreases from one degree to the next, since a degree admits every p of
 // the degrees below it.
-struct TaylorChoice {
-  const TaylorDegree* degree = nullptr;
-  bool a4_formed = false;  // for the Padé algorithm when `degree` is nullptr
-};
 
 template <class Matrix>
 TaylorChoice taylor_degree(const Matrix& A, double norm, BasicExpmWorkspace<Matrix>& w) {

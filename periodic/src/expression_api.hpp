@@ -29,17 +29,19 @@ struct ExpressionFailure {
   char message[512];
 };
 
-// None of these throws (every exception is caught in the plugin).
+// None of these throws: expression_routines.cpp, linked in or in the plugin, catches everything.
 struct ExpressionApi {
-  void* (*create)();  // a new parser; nullptr when out of memory
-  void (*destroy)(void* parser);
+  void* (*create)() noexcept;  // a new parser; nullptr when its constructor failed (out of memory)
+  void (*destroy)(void* parser) noexcept;
   // Each returns 0, or nonzero after filling `why`. A variable is read from its address at every
   // evaluation; the address must outlive the parser.
-  int (*define_variable)(void* parser, const char* name, double* address, ExpressionFailure* why);
-  int (*define_constant)(void* parser, const char* name, double value, ExpressionFailure* why);
-  int (*set_expression)(void* parser, const char* text, ExpressionFailure* why);
+  int (*define_variable)(void* parser, const char* name, double* address,
+                         ExpressionFailure* why) noexcept;
+  int (*define_constant)(void* parser, const char* name, double value,
+                         ExpressionFailure* why) noexcept;
+  int (*set_expression)(void* parser, const char* text, ExpressionFailure* why) noexcept;
   // The value, and how many comma-separated values the expression has (`results`).
-  int (*evaluate)(const void* parser, double* value, int* results, ExpressionFailure* why);
+  int (*evaluate)(const void* parser, double* value, int* results, ExpressionFailure* why) noexcept;
 };
 
 // The routines of this program (see above). Throws linalg::MissingComponent when the plugin cannot

@@ -133,14 +133,15 @@ TEST(Expm, DegreeFromThePowersSavesProductsWithoutLosingAccuracy) {
 TEST(Expm, EveryTaylorDegreeAgreesWithAnExtendedPrecisionReference) {
   // Norms between consecutive θ_m select each degree (every ‖A^k‖₁^{1/k} within 5 % of c), at
   // n = 7 (Eigen's products), 40 and 200 (OpenBLAS); the reference is the Padé algorithm in long
-  // double. Beyond θ_30 = 3.54 the Padé approximant takes over: at 4 after the Taylor choice
-  // formed A³, A⁴, A⁵ (the Padé algorithm reuses A⁴), at 40 (d₂ beyond 2θ_30) at once.
+  // double. Beyond θ_30 = 3.54 the Padé approximant takes over: at 4 and 6 after the Taylor
+  // choice formed A³, A⁴, A⁵ (the Padé algorithm reuses A⁴; at 6 it scales it, ‖A‖₁ > θ_13), at 40
+  // (d₂ beyond 2θ_30) at once.
   std::mt19937 rng(2025);
   floquet::linalg::ExpmWorkspace workspace;
   Eigen::MatrixXd result;
-  const std::vector<std::pair<double, int>> cases{{0.005, 6}, {0.05, 9}, {0.2, 12},
-                                                  {0.5, 16},  {1.1, 20}, {2.0, 25},
-                                                  {3.0, 30},  {4.0, 0},  {40.0, 0}};
+  const std::vector<std::pair<double, int>> cases{{0.005, 6}, {0.05, 9}, {0.2, 12}, {0.5, 16},
+                                                  {1.1, 20},  {2.0, 25}, {3.0, 30}, {4.0, 0},
+                                                  {6.0, 0},   {40.0, 0}};
   for (const Eigen::Index n : {7, 40, 200})
     for (const auto& [c, degree] : cases) {
       const Eigen::MatrixXd A = near_permutation(n, c, rng);

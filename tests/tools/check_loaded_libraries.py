@@ -3,7 +3,8 @@
 
 - at start (ldd): no BLAS/LAPACK library and no Fortran runtime (the LAPACK routines are in the
   plugin floquet_lapack.so, opened on first use), no Open MPI (a plugin loaded under mpirun only);
-  with --static-runtime, `floquet` loads no shared C++ runtime, libgcc_s, yaml-cpp, muParser or libgomp
+  with --static-runtime, `floquet` loads no shared C++ runtime, libgcc_s, yaml-cpp, muParser or
+  libgomp
   (muParser is in the plugin floquet_expressions.so), nor does its LAPACK plugin load libstdc++;
 - the plugin itself: at most one BLAS/LAPACK library (none when OpenBLAS is linked into it);
 - at run time (LD_DEBUG=files): `--help` opens no plugin; a model whose exponents need the periodic
@@ -61,7 +62,8 @@ def check_start(checks, program, static_runtime=False):
     print(f"{program}: {len(names)} libraries at start")
     patterns = [(BLAS_LAPACK, "BLAS/LAPACK"), (FORTRAN, "Fortran runtime"), (MPI, "MPI")]
     if static_runtime:
-        patterns.append((CXX_RUNTIME, "shared C++ runtime, libgcc_s, yaml-cpp, muParser or libgomp"))
+        patterns.append((CXX_RUNTIME,
+                         "shared C++ runtime, libgcc_s, yaml-cpp, muParser or libgomp"))
     for pattern, what in patterns:
         found = [n for n in names if pattern.search(n)]
         checks.expect(not found, f"no {what} library at start ({', '.join(found) or 'none'})")
@@ -76,7 +78,8 @@ def check_plugin(checks, plugin, static_runtime=False):
     checks.expect(len(blas) <= 1, "the plugin loads at most one BLAS/LAPACK library")
     if static_runtime:
         cxx = [n for n in names if n.startswith("libstdc++")]
-        checks.expect(not cxx, f"the plugin loads no shared C++ runtime ({', '.join(cxx) or 'none'})")
+        checks.expect(not cxx,
+                      f"the plugin loads no shared C++ runtime ({', '.join(cxx) or 'none'})")
 
 
 def check_lazy_load(checks, floquet, model):

@@ -15,16 +15,10 @@
 namespace floquet::linalg::detail {
 namespace {
 
+// RTLD_LOCAL: nothing else in the program may bind to the plugin's copy of LAPACK.
 const LapackApi& load_lapack_plugin() {
-  // RTLD_LOCAL: nothing else in the program may bind to the plugin's copy of LAPACK.
-  const PluginSymbol found = open_plugin_symbol(FLOQUET_LAPACK_PLUGIN_FROM_BIN,
-                                                "floquet_lapack_api_v1", RTLD_NOW | RTLD_LOCAL);
-  if (!found.opened) throw MissingComponent("cannot load the LAPACK plugin: " + found.error);
-  if (found.address == nullptr)
-    throw MissingComponent("cannot load the LAPACK plugin: " + found.file +
-                           ": not a floquet LAPACK plugin of this version");
-  using Entry = const LapackApi* (*)();
-  return *reinterpret_cast<Entry>(found.address)();
+  return plugin_table<LapackApi>(FLOQUET_LAPACK_PLUGIN_FROM_BIN, "floquet_lapack_api_v1", "LAPACK",
+                                 RTLD_NOW | RTLD_LOCAL);
 }
 
 }  // namespace

@@ -14,15 +14,9 @@ namespace floquet::detail {
 namespace {
 
 const ExpressionApi& load_expression_plugin() {
-  const linalg::PluginSymbol found = linalg::open_plugin_symbol(
-      FLOQUET_EXPRESSION_PLUGIN_FROM_BIN, "floquet_expression_api_v1", RTLD_NOW | RTLD_LOCAL);
-  if (!found.opened)
-    throw linalg::MissingComponent("cannot load the expression plugin: " + found.error);
-  if (found.address == nullptr)
-    throw linalg::MissingComponent("cannot load the expression plugin: " + found.file +
-                                   ": not a floquet expression plugin of this version");
-  using Entry = const ExpressionApi* (*)();
-  return *reinterpret_cast<Entry>(found.address)();
+  return linalg::plugin_table<ExpressionApi>(FLOQUET_EXPRESSION_PLUGIN_FROM_BIN,
+                                             "floquet_expression_api_v1", "expression",
+                                             RTLD_NOW | RTLD_LOCAL);
 }
 
 }  // namespace

@@ -5,9 +5,13 @@
 //                                                          "floquet_lapack_api_v1", RTLD_NOW);
 //   if (!found.opened) throw ...(found.error);  // the file, and why it did not open
 //   if (found.address == nullptr) throw ...(found.file + ": not a plugin of this version");
+//
+// or, for a plugin whose entry returns its table, plugin_table<Table>(...) below.
 #pragma once
 
 #include <string>
+
+#include "floquet/linalg/errors.hpp"
 
 namespace floquet::linalg {
 
@@ -23,5 +27,20 @@ struct PluginSymbol {
 // never closed: the plugins serve the process to its end.
 PluginSymbol open_plugin_symbol(const char* path_from_program, const char* symbol,
                                 int dlopen_flags);
+
+// The table a plugin's entry `symbol` (a function `const Table* ()`) hands out, or
+// MissingComponent "cannot load the WHAT plugin: …" naming the file and the reason.
+template <class Table>
+const Table& plugin_table(const char* path_from_program, const char* symbol, const char* what,
+                          int dlopen_flags) {
+  const PluginSymbol found = open_plugin_symbol(path_from_program, symbol, dlopen_flags);
+  const std::string prefix = std::string("cannot load the ") + what + " plugin: ";
+  if (!found.opened) throw MissingComponent(prefix + found.error);
+  if (found.address == nullptr)
+    throw MissingComponent(prefix + found.file + ": not a floquet " + what +
+                           " plugin of this version");
+  using Entry = const Table* (*)();
+  return *reinterpret_cast<Entry>(found.address)();
+}
 
 }  // namespace floquet::linalg

@@ -272,3 +272,46 @@ TEST(ClosedLoop, CurrentEdgesOnUpdateInstantsDoNotRepeatAnUpdate) {
 }
 
 }  // namespace
+
+namespace {
+
+// Commands nothing at the first update, then a constant forward force: a controller starting
+// from rest on its reference.
+class ForwardAfterFirstUpdate final : public aqua::Controller {
+ public:
+  explicit ForwardAfterFirstUpdate(double force) : force_(force) {}
+  std::string name() const override { return "forward"; }
+  aqua::ControllerState initial_state(const aqua::ControllerInput&) const override { return {}; }
+  Vector6 update(const aqua::ControllerInput& input, double,
+                 aqua::ControllerState&) const override {
+    Vector6 f = Vector6::Zero();
+    if (input.t > 0.0) f[0] = force_;
+    return f;
+  }
+
+ private:
+  double force_;
+};
+
+// From rest, a zero command and then 4.5 N forward: the paddles start at the cruise offset, so the
+// vehicle moves forward at once. When the zero command chose the offset 166°, the swing back to
+// 90° at the second update drove it backwards to −0.16 m/s, and it was still at −0.095 m/s
+// after 1 s (now +0.237 m/s; the same force from the first update: +0.33 m/s).
+TEST(ClosedLoop, AZeroCommandAtRestLeavesThePaddlesWhereTheyDriveForward) {
+  const aqua::VehicleParameters p;
+  const aqua::PaddleForceMap map(p);
+  const ForwardAfterFirstUpdate forward(4.5);
+  aqua::ClosedLoopOptions o;
+  o.duration = 1.0;
+  o.simulation.output_interval = 0.05;
+  const aqua::ClosedLoopResult r =
+      aqua::run_closed_loop(p, map, forward, aqua::make_maneuver("surge-sine", p), o);
+  EXPECT_NEAR(r.updates.front().gait[0].offset, 0.5 * pi, 1e-3);
+  double slowest = 0.0;
+  for (const aqua::TrajectorySample& s : r.simulation.samples)
+    slowest = std::min(slowest, aqua::surge_speed(s.x));
+  EXPECT_GT(slowest, -0.01);
+  EXPECT_GT(aqua::surge_speed(r.simulation.samples.back().x), 0.2);  // 0.237 measured
+}
+
+}  // namespace

@@ -76,6 +76,21 @@ TEST(PaddleForceMap, SolveReturnsAnAmplitudeAndOffsetThatGiveTheForce) {
   EXPECT_THROW(map.solve({std::nan(""), 0.0}, 0.5), floquet::InputError);
 }
 
+// A request too small for any sweep above the smallest leaves every solution at that sweep; the
+// cruise offset is the one to keep then, at any speed (a zero request at rest chose λ = 166°, so
+// that the next update swung the paddles through 76°).
+TEST(PaddleForceMap, ARequestBelowTheSmallestSweepKeepsTheCruiseOffset) {
+  const aqua::PaddleForceMap& map = shared_map();
+  const double A_min = aqua::PaddleForceMapOptions{}.amplitude_min;
+  for (double U : {-0.15, 0.0, 0.1, 0.3, 0.5}) {
+    const aqua::PaddleForceSolution s = map.solve(Eigen::Vector2d::Zero(), U);
+    EXPECT_TRUE(s.reached) << "U " << U;
+    EXPECT_EQ(s.amplitude, A_min) << "U " << U;
+    // The refinement balances the small normal force: 5e-4 rad off at rest, 1e-8 under way.
+    EXPECT_NEAR(s.offset, 0.5 * pi, 1e-3) << "U " << U;
+  }
+}
+
 // Towing tank (velocity held at 0.5 m/s): every command the paddles can give (F_y goes to yaw by
 // 2.26) is realised by the simulator as the period-mean force, within 3 % + 0.01 — except the
 // pitch moment when heave is also commanded: the fins' own moments about their hips, which the

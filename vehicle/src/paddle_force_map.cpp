@@ -295,7 +295,10 @@ PaddleForceSolution PaddleForceMap::solve(const Eigen::Vector2d& force,
   // the offset closest to the request (2° scan) and the cruise offset at every amplitude node, and
   // the thesis's reading (λ along the force). Among the solutions that reach the force the one
   // nearest the preferred amplitude A0 wins, which is (2.30) at the fixed period; else the closest
-  // force.
+  // force. Solutions equally near A0 (a request so small that every one is at the smallest sweep,
+  // where any offset gives almost no force) go to the offset nearest the cruise offset: otherwise
+  // a zero request at rest took the first scan's λ = 166°, and the next update's swing of the
+  // paddles back to 90° pushed the vehicle backwards (to −0.16 m/s in the first second).
   const double axial = std::atan2(force[0], force[1]);
   const SpeedSlice at_speed = slice(forward_speed);
   const double ceiling = peak_amplitude(at_speed);
@@ -325,8 +328,11 @@ PaddleForceSolution PaddleForceMap::solve(const Eigen::Vector2d& force,
   const auto better = [&](const PaddleForceSolution& a, const PaddleForceSolution& b) {
     if (a.reached != b.reached) return a.reached;
     if (!a.reached) return a.residual < b.residual;
-    return std::abs(a.amplitude - preferred_amplitude_) <
-           std::abs(b.amplitude - preferred_amplitude_);
+    const double da = std::abs(a.amplitude - preferred_amplitude_);
+    const double db = std::abs(b.amplitude - preferred_amplitude_);
+    if (da != db) return da < db;
+    return std::abs(wrapped(a.offset - 0.5 * floquet::pi)) <
+           std::abs(wrapped(b.offset - 0.5 * floquet::pi));
   };
   PaddleForceSolution chosen = candidates.front();
   for (const PaddleForceSolution& c : candidates)

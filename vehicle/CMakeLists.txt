@@ -24,7 +24,7 @@ add_library(floquet_vehicle
   src/uturn.cpp src/uturn_guidance.cpp src/uturn_optimizer.cpp
   src/reference_file.cpp
   src/tracking_metrics.cpp
-  src/controllers/pid.cpp
+  src/controllers/pid.cpp src/controllers/pid_gains_file.cpp
   src/controllers/model_based.cpp
   src/controllers/miac.cpp src/controllers/miac_tuning.cpp
   src/vehicle_gains.cpp src/controllers/floquet_controller.cpp

@@ -346,6 +346,27 @@ TEST(AquaCli, ControlWritesTheRunCsvAndTheMetricsAsJson) {
   EXPECT_NE(text.out.find("settling -"), std::string::npos) << text.out;  // no step
 }
 
+// --pid-gains FILE: a file naming a preset as its base flies as the preset, an override moves
+// the run.
+TEST(AquaCli, PidGainsFromAFileOverrideThePreset) {
+  TemporaryFolder folder;
+  const std::string same = (folder.path() / "same.yaml").string();
+  std::ofstream(same) << "format: aqua-pid-gains/1\nbase: simulation\n";
+  const std::string stiffer = (folder.path() / "stiffer.yaml").string();
+  std::ofstream(stiffer) << "format: aqua-pid-gains/1\nbase: simulation\nKd: {x: 24}\n";
+  const auto run = [](const std::string& gains) {
+    return aqua_cli({"control", "--controller", "pid", "--maneuver", "surge-step", "--duration",
+                     "2", "--ideal-force", "--json", "--pid-gains", gains});
+  };
+  const CliRun preset = run("simulation"), file = run(same), other = run(stiffer);
+  ASSERT_EQ(preset.exit_code, 0) << preset.err;
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_EQ(json_number(file.out, "rms_error"), json_number(preset.out, "rms_error"));
+  // Twice the surge damping gain closes the 0.2 m/s speed error faster.
+  EXPECT_LT(json_number(other.out, "rms_error"), 0.9 * json_number(preset.out, "rms_error"));
+}
+
 // The full loop: controller, reverse model on the thrust map, paddles.
 TEST(AquaCli, ControlThroughThePaddles) {
   const CliRun r = aqua_cli(
@@ -364,6 +385,8 @@ TEST(AquaCli, ControlAndCompareRejectBadInputWithOneLineAndNoFiles) {
   std::ofstream(ragged) << "t,u_d\n0,0.5\n1\n";
   const std::string file = (folder.path() / "file").string();
   std::ofstream(file) << "x";
+  const std::string gains = (folder.path() / "gains.yaml").string();
+  std::ofstream(gains) << "format: aqua-pid-gains/1\nKd: {x: -12}\n";
   const std::vector<std::string> ideal = {"--duration", "1", "--ideal-force", "--out", out,
                                           "--plot",     plot};
   const auto control = [&](std::vector<std::string> args) {
@@ -379,6 +402,8 @@ TEST(AquaCli, ControlAndCompareRejectBadInputWithOneLineAndNoFiles) {
       {control({"--controller", "pid", "--reference", ragged}), "ragged.csv:3: u_d: expected 2"},
       {control({"--controller", "pid", "--maneuver", "surge-step", "--pid-gains", "table"}),
        "--pid-gains"},
+      {control({"--controller", "pid", "--maneuver", "surge-step", "--pid-gains", gains}),
+       "gains.yaml:2: Kd.x: must be a finite number >= 0"},
       {control({"--controller", "miac", "--maneuver", "surge-step", "--miac-law", "fast"}),
        "--miac-law"},
       {control({"--controller", "pid", "--maneuver", "surge-step", "--update-interval", "0"}),

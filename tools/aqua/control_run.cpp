@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 
+#include "aqua/controllers/pid_gains_file.hpp"
 #include "aqua/vehicle_state.hpp"
 #include "floquet/errors.hpp"
 #include "floquet/format.hpp"
@@ -24,12 +25,10 @@ void add_control_run_options(CLI::App& command, ControlRunArguments& a) {
   command.add_flag("--ideal-force", a.ideal_force,
                    "apply the commanded force directly to the body (no paddles, no reverse "
                    "model; for debugging a controller)");
-  command
-      .add_option("--pid-gains", a.pid_gains,
-                  "model (thesis Table 4-2 retuned for this vehicle model, default), simulation "
-                  "(Table 4-2 as printed; unstable through our paddles) or experiment (Table "
-                  "4-5: attitude only, no integral)")
-      ->check(CLI::IsMember({"model", "simulation", "experiment"}));
+  command.add_option("--pid-gains", a.pid_gains,
+                     "model (thesis Table 4-2 retuned for this vehicle model, default), simulation "
+                     "(Table 4-2 as printed; unstable through our paddles), experiment (Table "
+                     "4-5: attitude only, no integral) or a gains file (format aqua-pid-gains/1)");
   command
       .add_option("--miac-law", a.miac_law,
                   "paddles (default: (4.5) about the linearization's trim, its model term on "
@@ -53,11 +52,21 @@ Maneuver chosen_maneuver(const ControlRunArguments& a, const VehicleParameters& 
   return a.maneuver.empty() ? load_reference(a.reference) : make_maneuver(a.maneuver, parameters);
 }
 
+PidGains chosen_pid_gains(const std::string& choice) {
+  if (choice == "model" || choice == "simulation" || choice == "experiment")
+    return pid_gains_preset(choice);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(choice, error))
+    throw floquet::InputError("", "--pid-gains",
+                              "'" + choice +
+                                  "' is neither a preset (model, simulation, experiment) nor a "
+                                  "gains file");
+  return load_pid_gains(choice);
+}
+
 ControllerSettings controller_settings(const ControlRunArguments& a) {
   ControllerSettings s;
-  s.gains = a.pid_gains == "experiment"   ? thesis_experiment_gains()
-            : a.pid_gains == "simulation" ? thesis_simulation_gains()
-                                          : aqua_model_gains();
+  s.gains = chosen_pid_gains(a.pid_gains);
   s.miac_law = a.miac_law;
   s.linear.model = a.model;
   return s;

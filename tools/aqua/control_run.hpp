@@ -27,7 +27,7 @@ struct ControlRunArguments {
   double update_interval = 0.05;  // (s), §4.1
   bool ideal_force = false;       // f straight to the body
   // model (Table 4-2 retuned for our vehicle model, aqua_model_gains) | simulation (Table 4-2) |
-  // experiment (Table 4-5)
+  // experiment (Table 4-5) | a gains file (pid_gains_file.hpp)
   std::string pid_gains = "model";
   // paddles (miac_paddle_loop_options: about the trim, the model term on the surge row,
   // Γ × 0.01) | thesis
@@ -43,6 +43,10 @@ void check_control_run_arguments(const ControlRunArguments& arguments);
 
 // --maneuver NAME or --reference FILE (exactly one).
 Maneuver chosen_maneuver(const ControlRunArguments& arguments, const VehicleParameters& parameters);
+
+// --pid-gains: a preset by name, else a gains file (InputError naming the option when it is
+// neither, or naming the file and field when the file is malformed).
+PidGains chosen_pid_gains(const std::string& choice);
 
 ControllerSettings controller_settings(const ControlRunArguments& arguments);
 

@@ -131,7 +131,8 @@ add_executable(test_vehicle
   vehicle/test_periodic_vehicle.cpp
   vehicle/test_maneuvers.cpp
   vehicle/test_tracking_metrics.cpp
-  vehicle/test_controllers.cpp vehicle/test_pid_gains_file.cpp
+  vehicle/test_controllers.cpp
+  vehicle/test_pid_gains_file.cpp
   vehicle/test_paddle_force_map.cpp
   vehicle/test_miac.cpp
   vehicle/test_floquet_controller.cpp)

@@ -78,17 +78,26 @@ TEST(PaddleForceMap, SolveReturnsAnAmplitudeAndOffsetThatGiveTheForce) {
 
 // A request too small for any sweep above the smallest leaves every solution at that sweep; the
 // cruise offset is the one to keep then, at any speed (a zero request at rest chose λ = 166°, so
-// that the next update swung the paddles through 76°).
+// that the next update swung the paddles through 76°). A small request that the cruise offset
+// misses by more than the solver's tolerance, such as (−1e-4, 2e-4) N at rest, still turns the
+// paddle to the offset that meets it.
 TEST(PaddleForceMap, ARequestBelowTheSmallestSweepKeepsTheCruiseOffset) {
   const aqua::PaddleForceMap& map = shared_map();
   const double A_min = aqua::PaddleForceMapOptions{}.amplitude_min;
-  for (double U : {-0.15, 0.0, 0.1, 0.3, 0.5}) {
-    const aqua::PaddleForceSolution s = map.solve(Eigen::Vector2d::Zero(), U);
-    EXPECT_TRUE(s.reached) << "U " << U;
-    EXPECT_EQ(s.amplitude, A_min) << "U " << U;
-    // The refinement balances the small normal force: 5e-4 rad off at rest, 1e-8 under way.
-    EXPECT_NEAR(s.offset, 0.5 * pi, 1e-3) << "U " << U;
-  }
+  for (double U : {-0.15, 0.0, 0.1, 0.3, 0.5})
+    for (const Eigen::Vector2d& request : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1e-4, 0.0)}) {
+      const aqua::PaddleForceSolution s = map.solve(request, U);
+      EXPECT_TRUE(s.reached) << "U " << U << " f " << request.transpose();
+      EXPECT_EQ(s.amplitude, A_min) << "U " << U << " f " << request.transpose();
+      // The refinement balances the small normal force: 5e-4 rad off at rest, 1e-8 under way.
+      EXPECT_NEAR(s.offset, 0.5 * pi, 1e-3) << "U " << U << " f " << request.transpose();
+    }
+  // A small backward request at rest tilts the paddle a little (0.13 rad) rather than turning it.
+  EXPECT_NEAR(map.solve({-1e-4, 0.0}, 0.0).offset, 0.5 * pi, 0.2);
+  // A request just above what the smallest sweep gives still starts from the cruise offset.
+  const aqua::PaddleForceSolution above = map.solve({1e-3, 0.0}, 0.0);
+  EXPECT_GT(above.amplitude, A_min);
+  EXPECT_NEAR(above.offset, 0.5 * pi, 1e-3);
 }
 
 // Towing tank (velocity held at 0.5 m/s): every command the paddles can give (F_y goes to yaw by

@@ -31,8 +31,9 @@ TEST(PidGainsFile, OverridesApplyToTheBaseAndListsReplaceIt) {
   EXPECT_EQ(m.Kd, model.Kd);
   EXPECT_EQ(m.Kp, model.Kp);
   EXPECT_EQ(m.KI.tail<5>(), model.KI.tail<5>());
-  EXPECT_EQ(aqua::pid_gains_preset("experiment").Kd, aqua::thesis_experiment_gains().Kd);
-  EXPECT_THROW(aqua::pid_gains_preset("table"), floquet::InputError);
+  EXPECT_EQ(aqua::pid_gains_preset("experiment")->Kd, aqua::thesis_experiment_gains().Kd);
+  EXPECT_EQ(aqua::pid_gains_preset("model")->Kp, model.Kp);
+  EXPECT_FALSE(aqua::pid_gains_preset("table").has_value());
 }
 
 // The example of the header and of docs/controllers.md.
@@ -41,14 +42,16 @@ TEST(PidGainsFile, TheDocumentedExampleReads) {
       "format: aqua-pid-gains/1\n"
       "base: model            # model (the default) | simulation | experiment\n"
       "Kd: {x: 24}            # a mapping by degree of freedom overrides\n"
-      "Kp: [12, 0.6, 0.24, 0.8, 1.2, 0.07]  # a list of six replaces all six\n"
-      "KI: {x: 1}\n",
+      "Kp: [6, 0.6, 0.24, 0.8, 1.2, 0.07]  # a list of six replaces all six\n"
+      "KI: {x: 0.5}\n",
       "example.yaml");
   const aqua::PidGains model = aqua::aqua_model_gains();
   EXPECT_EQ(g.Kd[0], 24.0);
   EXPECT_EQ(g.Kd.tail<5>(), model.Kd.tail<5>());
-  EXPECT_LT((g.Kp - model.Kp).norm(), 1e-15);  // the list spells out the model's own Kp
-  EXPECT_EQ(g.KI, model.KI);
+  EXPECT_EQ(g.Kp[0], 6.0);  // the model's is 12; the other five are the model's own
+  EXPECT_LT((g.Kp.tail<5>() - model.Kp.tail<5>()).norm(), 1e-15);
+  EXPECT_EQ(g.KI[0], 0.5);  // the model's is 1
+  EXPECT_EQ(g.KI.tail<5>(), model.KI.tail<5>());
 }
 
 struct BadGains {
@@ -68,6 +71,11 @@ TEST(PidGainsFile, BadInputNamesFileLineAndField) {
       {"format: aqua-pid-gains/1\nKd: {x: 1}\nKx: {x: 1}\n", "Kx", "unknown key"},
       {"format: aqua-vehicle/1\n", "format", "unsupported"},
       {"Kd: {x: 1}\n", "format", "missing"},
+      {"format: aqua-pid-gains/1\nKd: {x: 1}\nKd: {y: 1}\n", "Kd", "duplicate key"},
+      {"format: aqua-pid-gains/1\nKd: {x: 1, x: 2}\n", "Kd.x", "duplicate key"},
+      {"format: aqua-pid-gains/1\nKd: 5\n", "Kd", "six gains [x, y, z, roll, pitch, yaw] or a"},
+      {"format: aqua-pid-gains/1\nKd:\n", "Kd", "or a mapping by degree of freedom"},
+      {"- format: aqua-pid-gains/1\n", "", "expected a mapping"},
   };
   for (const BadGains& c : cases) {
     try {
@@ -80,7 +88,12 @@ TEST(PidGainsFile, BadInputNamesFileLineAndField) {
       EXPECT_GT(e.line(), 0) << e.what();
     }
   }
-  EXPECT_THROW(aqua::load_pid_gains("/nonexistent/gains.yaml"), floquet::InputError);
+  try {
+    aqua::load_pid_gains("/nonexistent/gains.yaml");
+    ADD_FAILURE() << "read a missing file";
+  } catch (const floquet::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/gains.yaml"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ void add_control_run_options(CLI::App& command, ControlRunArguments& a) {
   command.add_option("--pid-gains", a.pid_gains,
                      "model (thesis Table 4-2 retuned for this vehicle model, default), simulation "
                      "(Table 4-2 as printed; unstable through our paddles), experiment (Table "
-                     "4-5: attitude only, no integral) or a gains file (format aqua-pid-gains/1)");
+                     "4-5: attitude only, no integral) or a gains file (format "
+                     "aqua-pid-gains/1; ./model for a file named like a preset)");
   command
       .add_option("--miac-law", a.miac_law,
                   "paddles (default: (4.5) about the linearization's trim, its model term on "
@@ -53,14 +54,12 @@ Maneuver chosen_maneuver(const ControlRunArguments& a, const VehicleParameters& 
 }
 
 PidGains chosen_pid_gains(const std::string& choice) {
-  if (choice == "model" || choice == "simulation" || choice == "experiment")
-    return pid_gains_preset(choice);
+  if (const std::optional<PidGains> preset = pid_gains_preset(choice)) return *preset;
   std::error_code error;
   if (!std::filesystem::is_regular_file(choice, error))
-    throw floquet::InputError("", "--pid-gains",
-                              "'" + choice +
-                                  "' is neither a preset (model, simulation, experiment) nor a "
-                                  "gains file");
+    throw floquet::InputError(
+        "", "--pid-gains",
+        "'" + choice + "' is neither a preset (" + pid_gains_preset_names() + ") nor a gains file");
   return load_pid_gains(choice);
 }
 

@@ -58,6 +58,17 @@ PidGains thesis_experiment_gains() {
   return g;
 }
 
+std::optional<PidGains> pid_gains_preset(const std::string& name) {
+  if (name == "model") return aqua_model_gains();
+  if (name == "simulation") return thesis_simulation_gains();
+  if (name == "experiment") return thesis_experiment_gains();
+  return std::nullopt;
+}
+
+std::string pid_gains_preset_names() {
+  return "model, simulation, experiment";
+}
+
 Vector6 position_error(const Vector6& reference, const Vector6& eta) {
   Vector6 e = reference - eta;
   e[3] = wrapped(e[3]);

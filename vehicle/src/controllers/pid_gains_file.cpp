@@ -29,6 +29,11 @@ void read_gain_vector(const floquet::detail::YamlReader& r, const YAML::Node& no
       gains[i] = checked(node[i], field + "[" + std::to_string(i) + "]");
     return;
   }
+  if (!node.IsMap())
+    r.fail(
+        node, field,
+        "expected six gains [x, y, z, roll, pitch, yaw] or a mapping by degree of freedom, got " +
+            r.kind(node));
   r.require_keys(node, field, {dof_names.begin(), dof_names.end()});
   for (int i = 0; i < 6; ++i)
     if (const YAML::Node value = node[dof_names[i]])
@@ -36,14 +41,6 @@ void read_gain_vector(const floquet::detail::YamlReader& r, const YAML::Node& no
 }
 
 }  // namespace
-
-PidGains pid_gains_preset(const std::string& name) {
-  if (name == "model") return aqua_model_gains();
-  if (name == "simulation") return thesis_simulation_gains();
-  if (name == "experiment") return thesis_experiment_gains();
-  throw floquet::InputError("", "pid gains",
-                            "unknown preset '" + name + "' (known: model, simulation, experiment)");
-}
 
 PidGains parse_pid_gains(const std::string& text, const std::string& source) {
   const YAML::Node root = floquet::detail::parse_yaml(text, source);
@@ -57,9 +54,11 @@ PidGains parse_pid_gains(const std::string& text, const std::string& source) {
   PidGains gains = aqua_model_gains();
   if (const YAML::Node base = root["base"]) {
     const std::string name = r.text(base, "base");
-    if (name != "model" && name != "simulation" && name != "experiment")
-      r.fail(base, "base", "unknown preset '" + name + "' (known: model, simulation, experiment)");
-    gains = pid_gains_preset(name);
+    const std::optional<PidGains> preset = pid_gains_preset(name);
+    if (!preset)
+      r.fail(base, "base",
+             "unknown preset '" + name + "' (known: " + pid_gains_preset_names() + ")");
+    gains = *preset;
   }
   if (root["Kd"]) read_gain_vector(r, root["Kd"], "Kd", gains.Kd);
   if (root["Kp"]) read_gain_vector(r, root["Kp"], "Kp", gains.Kp);

@@ -8,6 +8,7 @@
 //   PidController pid(thesis_simulation_gains());
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "aqua/controllers/controller.hpp"
@@ -35,6 +36,11 @@ PidGains aqua_model_gains();
 // Table 4-5 (experiment): roll, pitch, yaw Kd (3, 3, 0.5), Kp (5, 6, 0.5); the translational
 // degrees of freedom uncontrolled and no integral gain (§4.4: they could not be used on the robot).
 PidGains thesis_experiment_gains();
+
+// The presets above by name: "model" (aqua_model_gains), "simulation", "experiment"; nullopt for
+// another name. pid_gains_preset_names() lists them, for messages.
+std::optional<PidGains> pid_gains_preset(const std::string& name);
+std::string pid_gains_preset_names();  // "model, simulation, experiment"
 
 // The PID terms alone, shared by every controller that adds a model-based part (3.9, 3.12, 4.5).
 // State layout: [∫e_s (6), e_s at the previous update (6)].

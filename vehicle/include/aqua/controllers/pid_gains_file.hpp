@@ -3,8 +3,8 @@
 //   format: aqua-pid-gains/1
 //   base: model            # model (aqua_model_gains, the default) | simulation | experiment
 //   Kd: {x: 24}            # a mapping overrides the named degrees of freedom of the base,
-//   Kp: [12, 0.6, 0.24, 0.8, 1.2, 0.07]  # a list of six replaces them all
-//   KI: {x: 1}             # x, y, z (N…/m) then roll, pitch, yaw (N m…/rad)
+//   Kp: [6, 0.6, 0.24, 0.8, 1.2, 0.07]  # a list of six replaces them all
+//   KI: {x: 0.5}           # x, y, z (N…/m) then roll, pitch, yaw (N m…/rad)
 //
 //   const PidGains g = load_pid_gains("surge-tuned.yaml");
 //
@@ -18,9 +18,6 @@
 #include "aqua/controllers/pid.hpp"
 
 namespace aqua {
-
-// The presets by name: "model", "simulation", "experiment"; InputError for another name.
-PidGains pid_gains_preset(const std::string& name);
 
 // `source` names the text in error messages (a path, or "<text>").
 PidGains parse_pid_gains(const std::string& text, const std::string& source);

@@ -4,6 +4,7 @@
 
 #include "aqua/params.hpp"
 #include "floquet/errors.hpp"
+#include "input_error_cases.hpp"
 
 namespace {
 
@@ -56,48 +57,33 @@ TEST(AquaParameters, ExampleFileEqualsCompiledDefaults) {
 }
 
 // Each malformed text must be refused with the field (and the line) named.
-struct BadCase {
-  const char* text;
-  const char* field;
-  const char* reason;
-};
-
 TEST(AquaParameters, BadInputNamesFileFieldAndReason) {
-  const BadCase cases[] = {
-      {"format: aqua-vehicle/1\nbody:\n  mass: -2\n", "body.mass", "must be > 0"},
-      {"format: aqua-vehicle/1\nbody:\n  dims: [0.66, -0.21, 0.13]\n", "body.dims[1]",
-       "positive length"},
-      {"format: aqua-vehicle/1\npaddle:\n  length: 0\n", "paddle.length", "must be > 0"},
-      {"format: aqua-vehicle/1\nbody:\n  Xu2: 5.8\n", "body.Xu2", "<= 0"},
-      {"format: aqua-vehicle/1\nbody:\n  Yuv_lift: 21.8\n", "body.Yuv_lift", "<= 0"},
-      {"format: aqua-vehicle/1\nbody:\n  x_lift: 0.2\n", "body.x_lift", "stern half"},
-      {"format: aqua-vehicle/1\nbody:\n  x_lift: -0.5\n", "body.x_lift", "stern half"},
-      {"format: aqua-vehicle/1\nbody:\n  masss: 12\n", "body.masss", "unknown key"},
-      {"format: aqua-vehicle/1\nrotor: {}\n", "rotor", "unknown key"},
-      {"format: aqua-vehicle/1\npaddle:\n  n_rigid: 101\n", "paddle.n_rigid", "between 0"},
-      {"format: aqua-vehicle/1\npaddle:\n  EI: .nan\n", "paddle.EI", "finite"},
-      {"format: aqua-vehicle/1\nhips:\n  front_left: [0.25, 0.1]\n", "hips.front_left",
-       "three numbers"},
-      {"format: aqua-vehicle/1\nlimits:\n  period_min: 0.8\n  period_max: 0.5\n",
-       "limits.period_max", "must be > limits.period_min"},
-      {"format: aqua-vehicle/1\ngait:\n  P0: 3\n", "gait.P0", "within"},
-      {"format: aqua-vehicle/1\ngait:\n  min_thrust_share: 1\n", "gait.min_thrust_share",
-       "must be in [0, 1)"},
-      {"format: aqua-vehicle/2\n", "format", "unsupported"},
-      {"rho: 1000\n", "format", "missing"},
-      {"format: aqua-vehicle/1\nbody: [1, 2\n", "", "not valid YAML"},
-  };
-  for (const BadCase& c : cases) {
-    try {
-      aqua::parse_parameters(c.text, "bad.yaml");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const floquet::InputError& e) {
-      EXPECT_EQ(e.file(), "bad.yaml");
-      EXPECT_EQ(e.field(), c.field) << e.what();
-      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
-      EXPECT_GT(e.line(), 0) << e.what();
-    }
-  }
+  floquet::testing::expect_refused(
+      {
+          {"format: aqua-vehicle/1\nbody:\n  mass: -2\n", "body.mass", "must be > 0"},
+          {"format: aqua-vehicle/1\nbody:\n  dims: [0.66, -0.21, 0.13]\n", "body.dims[1]",
+           "positive length"},
+          {"format: aqua-vehicle/1\npaddle:\n  length: 0\n", "paddle.length", "must be > 0"},
+          {"format: aqua-vehicle/1\nbody:\n  Xu2: 5.8\n", "body.Xu2", "<= 0"},
+          {"format: aqua-vehicle/1\nbody:\n  Yuv_lift: 21.8\n", "body.Yuv_lift", "<= 0"},
+          {"format: aqua-vehicle/1\nbody:\n  x_lift: 0.2\n", "body.x_lift", "stern half"},
+          {"format: aqua-vehicle/1\nbody:\n  x_lift: -0.5\n", "body.x_lift", "stern half"},
+          {"format: aqua-vehicle/1\nbody:\n  masss: 12\n", "body.masss", "unknown key"},
+          {"format: aqua-vehicle/1\nrotor: {}\n", "rotor", "unknown key"},
+          {"format: aqua-vehicle/1\npaddle:\n  n_rigid: 101\n", "paddle.n_rigid", "between 0"},
+          {"format: aqua-vehicle/1\npaddle:\n  EI: .nan\n", "paddle.EI", "finite"},
+          {"format: aqua-vehicle/1\nhips:\n  front_left: [0.25, 0.1]\n", "hips.front_left",
+           "three numbers"},
+          {"format: aqua-vehicle/1\nlimits:\n  period_min: 0.8\n  period_max: 0.5\n",
+           "limits.period_max", "must be > limits.period_min"},
+          {"format: aqua-vehicle/1\ngait:\n  P0: 3\n", "gait.P0", "within"},
+          {"format: aqua-vehicle/1\ngait:\n  min_thrust_share: 1\n", "gait.min_thrust_share",
+           "must be in [0, 1)"},
+          {"format: aqua-vehicle/2\n", "format", "unsupported"},
+          {"rho: 1000\n", "format", "missing"},
+          {"format: aqua-vehicle/1\nbody: [1, 2\n", "", "not valid YAML"},
+      },
+      aqua::parse_parameters);
 }
 
 TEST(AquaParameters, KeysLeftOutKeepDefaults) {

@@ -6,6 +6,7 @@
 
 #include "aqua/controllers/pid_gains_file.hpp"
 #include "floquet/errors.hpp"
+#include "input_error_cases.hpp"
 
 namespace {
 
@@ -54,40 +55,25 @@ TEST(PidGainsFile, TheDocumentedExampleReads) {
   EXPECT_EQ(g.KI.tail<5>(), model.KI.tail<5>());
 }
 
-struct BadGains {
-  const char* text;
-  const char* field;
-  const char* reason;
-};
-
 TEST(PidGainsFile, BadInputNamesFileLineAndField) {
-  const BadGains cases[] = {
-      {"format: aqua-pid-gains/1\nKd: {x: -1}\n", "Kd.x", ">= 0"},
-      {"format: aqua-pid-gains/1\nKd: {surge: 1}\n", "Kd.surge", "unknown key"},
-      {"format: aqua-pid-gains/1\nKp: [1, 2, 3]\n", "Kp", "six gains"},
-      {"format: aqua-pid-gains/1\nKI: [1, 2, 3, 4, .nan, 6]\n", "KI[4]", "finite"},
-      {"format: aqua-pid-gains/1\nKI: {yaw: fast}\n", "KI.yaw", "expected a number"},
-      {"format: aqua-pid-gains/1\nbase: tuned\n", "base", "unknown preset"},
-      {"format: aqua-pid-gains/1\nKd: {x: 1}\nKx: {x: 1}\n", "Kx", "unknown key"},
-      {"format: aqua-vehicle/1\n", "format", "unsupported"},
-      {"Kd: {x: 1}\n", "format", "missing"},
-      {"format: aqua-pid-gains/1\nKd: {x: 1}\nKd: {y: 1}\n", "Kd", "duplicate key"},
-      {"format: aqua-pid-gains/1\nKd: {x: 1, x: 2}\n", "Kd.x", "duplicate key"},
-      {"format: aqua-pid-gains/1\nKd: 5\n", "Kd", "six gains [x, y, z, roll, pitch, yaw] or a"},
-      {"format: aqua-pid-gains/1\nKd:\n", "Kd", "or a mapping by degree of freedom"},
-      {"- format: aqua-pid-gains/1\n", "", "expected a mapping"},
-  };
-  for (const BadGains& c : cases) {
-    try {
-      aqua::parse_pid_gains(c.text, "bad.yaml");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const floquet::InputError& e) {
-      EXPECT_EQ(e.file(), "bad.yaml");
-      EXPECT_EQ(e.field(), c.field) << e.what();
-      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
-      EXPECT_GT(e.line(), 0) << e.what();
-    }
-  }
+  floquet::testing::expect_refused(
+      {
+          {"format: aqua-pid-gains/1\nKd: {x: -1}\n", "Kd.x", ">= 0"},
+          {"format: aqua-pid-gains/1\nKd: {surge: 1}\n", "Kd.surge", "unknown key"},
+          {"format: aqua-pid-gains/1\nKp: [1, 2, 3]\n", "Kp", "six gains"},
+          {"format: aqua-pid-gains/1\nKI: [1, 2, 3, 4, .nan, 6]\n", "KI[4]", "finite"},
+          {"format: aqua-pid-gains/1\nKI: {yaw: fast}\n", "KI.yaw", "expected a number"},
+          {"format: aqua-pid-gains/1\nbase: tuned\n", "base", "unknown preset"},
+          {"format: aqua-pid-gains/1\nKd: {x: 1}\nKx: {x: 1}\n", "Kx", "unknown key"},
+          {"format: aqua-vehicle/1\n", "format", "unsupported"},
+          {"Kd: {x: 1}\n", "format", "missing"},
+          {"format: aqua-pid-gains/1\nKd: {x: 1}\nKd: {y: 1}\n", "Kd", "duplicate key"},
+          {"format: aqua-pid-gains/1\nKd: {x: 1, x: 2}\n", "Kd.x", "duplicate key"},
+          {"format: aqua-pid-gains/1\nKd: 5\n", "Kd", "six gains [x, y, z, roll, pitch, yaw] or a"},
+          {"format: aqua-pid-gains/1\nKd:\n", "Kd", "or a mapping by degree of freedom"},
+          {"- format: aqua-pid-gains/1\n", "", "expected a mapping"},
+      },
+      aqua::parse_pid_gains);
   try {
     aqua::load_pid_gains("/nonexistent/gains.yaml");
     ADD_FAILURE() << "read a missing file";
